@@ -1,0 +1,333 @@
+#include "vtkTetrahedralMeshPreprocessor.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkDataArray.h"
+#include "vtkDataSetTriangleFilter.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+vtkStandardNewMacro(vtkTetrahedralMeshPreprocessor);
+
+namespace
+{
+// Scalar value of tuple i: the component itself, or the magnitude of a vector.
+inline double ScalarOf(vtkDataArray* array, vtkIdType i, int nc)
+{
+  if (nc == 1)
+  {
+    return array->GetComponent(i, 0);
+  }
+  double sum = 0.0;
+  for (int c = 0; c < nc; ++c)
+  {
+    const double v = array->GetComponent(i, c);
+    sum += v * v;
+  }
+  return std::sqrt(sum);
+}
+
+bool AllTetrahedra(vtkDataSet* input)
+{
+  auto* ug = vtkUnstructuredGrid::SafeDownCast(input);
+  if (!ug)
+  {
+    return false;
+  }
+  vtkUnsignedCharArray* types = ug->GetCellTypesArray();
+  if (!types)
+  {
+    return false;
+  }
+  const vtkIdType n = types->GetNumberOfValues();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (types->GetValue(i) != VTK_TETRA)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+}
+
+vtkTetrahedralMeshPreprocessor::vtkTetrahedralMeshPreprocessor()
+  : DegenerateTolerance(1e-10)
+{
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS,
+    vtkDataSetAttributes::SCALARS);
+}
+
+int vtkTetrahedralMeshPreprocessor::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  return 1;
+}
+
+int vtkTetrahedralMeshPreprocessor::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  this->NumberOfInputCells = this->NumberOfTetrahedra = 0;
+  this->NumberOfReorientedTetrahedra = this->NumberOfDegenerateTetrahedra = 0;
+  this->NumberOfNaNTetrahedra = this->NumberOfIgnoredCells = 0;
+  this->ScalarArrayName.clear();
+  if (!input || input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
+  {
+    vtkErrorMacro("The input has no points or no cells: nothing to render.");
+    return 0;
+  }
+  this->NumberOfInputCells = input->GetNumberOfCells();
+
+  // Choose the scalar: the requested array, else the active point scalars,
+  // else the first point array, else the first cell array.
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
+  vtkInformation* request = this->GetInputArrayInformation(0);
+  const bool byName = request && request->Has(vtkDataObject::FIELD_NAME());
+  if (!scalars && byName)
+  {
+    vtkErrorMacro("The input has no point or cell array named '"
+      << request->Get(vtkDataObject::FIELD_NAME()) << "'.");
+    return 0;
+  }
+  if (!scalars)
+  {
+    for (int a = 0; a < input->GetPointData()->GetNumberOfArrays() && !scalars; ++a)
+    {
+      scalars = input->GetPointData()->GetArray(a);
+      association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    }
+    for (int a = 0; a < input->GetCellData()->GetNumberOfArrays() && !scalars; ++a)
+    {
+      scalars = input->GetCellData()->GetArray(a);
+      association = vtkDataObject::FIELD_ASSOCIATION_CELLS;
+    }
+  }
+  if (!scalars)
+  {
+    vtkErrorMacro("The input has no numeric point or cell array to render.");
+    return 0;
+  }
+  this->CellScalars = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
+  this->ScalarArrayName = scalars->GetName() ? scalars->GetName() : "";
+  const vtkIdType expected =
+    this->CellScalars ? input->GetNumberOfCells() : input->GetNumberOfPoints();
+  if (scalars->GetNumberOfTuples() != expected)
+  {
+    vtkErrorMacro("Array '" << this->ScalarArrayName << "' has " << scalars->GetNumberOfTuples()
+                            << " tuples, expected " << expected << ".");
+    return 0;
+  }
+
+  // Count the cells that cannot contribute volume.
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  {
+    if (input->GetCellType(c) == VTK_EMPTY_CELL ||
+      (input->GetCellType(c) != VTK_TETRA && input->GetCell(c)->GetCellDimension() != 3))
+    {
+      ++this->NumberOfIgnoredCells;
+    }
+  }
+  if (this->NumberOfIgnoredCells == this->NumberOfInputCells)
+  {
+    vtkErrorMacro("The input has no 3D cells (" << this->NumberOfInputCells
+                                                << " cells, none of them volumetric).");
+    return 0;
+  }
+  this->UpdateProgress(0.05);
+
+  // Tetrahedralize with conforming diagonals.  The scalar and the original
+  // cell id travel with the cells.
+  vtkSmartPointer<vtkDataSet> copy;
+  copy.TakeReference(input->NewInstance());
+  copy->CopyStructure(input);
+  vtkNew<vtkFloatArray> scalar;
+  scalar->SetName("Scalars");
+  const int nc = scalars->GetNumberOfComponents();
+  scalar->SetNumberOfTuples(expected);
+  for (vtkIdType i = 0; i < expected; ++i)
+  {
+    scalar->SetValue(i, static_cast<float>(ScalarOf(scalars, i, nc)));
+  }
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName("vtkOriginalCellIds");
+  ids->SetNumberOfTuples(input->GetNumberOfCells());
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  {
+    ids->SetValue(c, c);
+  }
+  copy->GetCellData()->AddArray(ids);
+  if (this->CellScalars)
+  {
+    copy->GetCellData()->SetScalars(scalar);
+  }
+  else
+  {
+    copy->GetPointData()->SetScalars(scalar);
+  }
+
+  vtkSmartPointer<vtkUnstructuredGrid> tets;
+  if (AllTetrahedra(copy))
+  {
+    tets = vtkUnstructuredGrid::SafeDownCast(copy);
+  }
+  else
+  {
+    vtkNew<vtkDataSetTriangleFilter> triangulate;
+    triangulate->TetrahedraOnlyOn();
+    triangulate->SetInputData(copy);
+    triangulate->Update();
+    tets = triangulate->GetOutput();
+  }
+  this->UpdateProgress(0.5);
+
+  vtkPoints* points = tets->GetPoints();
+  vtkDataArray* tetScalars =
+    this->CellScalars ? tets->GetCellData()->GetScalars() : tets->GetPointData()->GetScalars();
+  auto* tetIds = vtkIdTypeArray::SafeDownCast(tets->GetCellData()->GetArray("vtkOriginalCellIds"));
+  if (!points || !tetScalars || !tetIds)
+  {
+    vtkErrorMacro("Tetrahedralization lost the scalars or the points.");
+    return 0;
+  }
+
+  const vtkIdType ncells = tets->GetNumberOfCells();
+  vtkNew<vtkCellArray> cells;
+  cells->AllocateExact(ncells, 4 * ncells);
+  vtkNew<vtkIdTypeArray> keptIds;
+  keptIds->SetName("vtkOriginalCellIds");
+  keptIds->Allocate(ncells);
+  vtkNew<vtkFloatArray> keptCellScalars;
+  keptCellScalars->SetName("Scalars");
+  if (this->CellScalars)
+  {
+    keptCellScalars->Allocate(ncells);
+  }
+
+  const vtkIdType* pts = nullptr;
+  vtkIdType npts = 0;
+  const vtkIdType progressStep = std::max<vtkIdType>(1, ncells / 20);
+  for (vtkIdType c = 0; c < ncells; ++c)
+  {
+    if (c % progressStep == 0)
+    {
+      this->UpdateProgress(0.5 + 0.5 * static_cast<double>(c) / static_cast<double>(ncells));
+    }
+    if (tets->GetCellType(c) != VTK_TETRA)
+    {
+      continue;
+    }
+    tets->GetCellPoints(c, npts, pts);
+    vtkIdType v[4] = { pts[0], pts[1], pts[2], pts[3] };
+    double p[4][3];
+    for (int k = 0; k < 4; ++k)
+    {
+      points->GetPoint(v[k], p[k]);
+    }
+    double e[3][3];
+    double longest = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        e[k][d] = p[k + 1][d] - p[0][d];
+      }
+    }
+    for (int a = 0; a < 4; ++a)
+    {
+      for (int b = a + 1; b < 4; ++b)
+      {
+        const double dx = p[a][0] - p[b][0], dy = p[a][1] - p[b][1], dz = p[a][2] - p[b][2];
+        longest = std::max(longest, dx * dx + dy * dy + dz * dz);
+      }
+    }
+    const double sixV = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+      e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+      e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+    longest = std::sqrt(longest);
+    if (!std::isfinite(sixV) ||
+      std::fabs(sixV) <= this->DegenerateTolerance * longest * longest * longest)
+    {
+      ++this->NumberOfDegenerateTetrahedra;
+      continue;
+    }
+    bool nan = false;
+    if (this->CellScalars)
+    {
+      nan = std::isnan(tetScalars->GetComponent(c, 0));
+    }
+    else
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        nan = nan || std::isnan(tetScalars->GetComponent(v[k], 0));
+      }
+    }
+    if (nan)
+    {
+      ++this->NumberOfNaNTetrahedra;
+      continue;
+    }
+    if (sixV < 0.0)
+    {
+      std::swap(v[1], v[2]);
+      ++this->NumberOfReorientedTetrahedra;
+    }
+    cells->InsertNextCell(4, v);
+    keptIds->InsertNextValue(tetIds->GetValue(c));
+    if (this->CellScalars)
+    {
+      keptCellScalars->InsertNextValue(static_cast<float>(tetScalars->GetComponent(c, 0)));
+    }
+  }
+  this->NumberOfTetrahedra = cells->GetNumberOfCells();
+
+  output->SetPoints(points);
+  output->SetCells(VTK_TETRA, cells);
+  output->GetCellData()->AddArray(keptIds);
+  if (this->CellScalars)
+  {
+    output->GetCellData()->SetScalars(keptCellScalars);
+  }
+  else
+  {
+    output->GetPointData()->SetScalars(tetScalars);
+  }
+  if (this->NumberOfTetrahedra == 0)
+  {
+    vtkWarningMacro("No renderable tetrahedra: " << this->NumberOfDegenerateTetrahedra
+                                                 << " degenerate, " << this->NumberOfNaNTetrahedra
+                                                 << " with NaN scalars.");
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkTetrahedralMeshPreprocessor::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "DegenerateTolerance: " << this->DegenerateTolerance << "\n";
+  os << indent << "NumberOfInputCells: " << this->NumberOfInputCells << "\n";
+  os << indent << "NumberOfTetrahedra: " << this->NumberOfTetrahedra << "\n";
+  os << indent << "NumberOfReorientedTetrahedra: " << this->NumberOfReorientedTetrahedra << "\n";
+  os << indent << "NumberOfDegenerateTetrahedra: " << this->NumberOfDegenerateTetrahedra << "\n";
+  os << indent << "NumberOfNaNTetrahedra: " << this->NumberOfNaNTetrahedra << "\n";
+  os << indent << "NumberOfIgnoredCells: " << this->NumberOfIgnoredCells << "\n";
+  os << indent << "CellScalars: " << this->CellScalars << "\n";
+  os << indent << "ScalarArrayName: " << this->ScalarArrayName << "\n";
+}

@@ -1,0 +1,26 @@
+set(classes
+  vtkCentroidVisibilitySort
+  vtkCircumsphereVisibilitySort
+  vtkCompositionNetworkImageFilter
+  vtkCompositionNetworkVolumeMapper
+  vtkTetFlowVisibilitySort
+  vtkTopologicalVisibilitySort)
+
+# Internal kernels on flat arrays (not wrapped, not installed).
+set(private_sources
+  tetflowPreparedMesh.cxx
+  tetflowProjectedTetrahedraRasterizer.cxx
+  tetflowTransferFunction.cxx
+  tetflowVolumeRenderEngine.cxx)
+set(private_headers
+  tetflowPreparedMesh.h
+  tetflowProjectedTetrahedraRasterizer.h
+  tetflowRadixSort.h
+  tetflowRaySegmentIntegral.h
+  tetflowTransferFunction.h
+  tetflowVolumeRenderEngine.h)
+
+vtk_module_add_module(TetFlow::Rendering
+  CLASSES ${classes}
+  SOURCES ${private_sources}
+  PRIVATE_HEADERS ${private_headers})

@@ -1,0 +1,345 @@
+#include "tetflowPreparedMesh.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellType.h"
+#include "vtkDataArray.h"
+#include "vtkDataSet.h"
+#include "vtkIdList.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkSMPTools.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace tetflow
+{
+
+bool PreparedMesh::Build(vtkDataSet* input, vtkDataArray* scalars, std::string& error)
+{
+  this->NumberOfPoints = this->NumberOfTets = 0;
+  this->Points.clear();
+  this->Tets.clear();
+  this->CellIds.clear();
+  this->Scalars.clear();
+  this->CellScalars = false;
+  this->ScalarRange[0] = 0.0;
+  this->ScalarRange[1] = 1.0;
+  {
+    std::lock_guard<std::mutex> guard(this->Lock);
+    this->SphereCache.clear();
+    this->CentroidCache.clear();
+    this->NeighborCache.clear();
+    this->ViolationCache = -1;
+  }
+  if (!input)
+  {
+    error = "no input";
+    return false;
+  }
+  const vtkIdType np = input->GetNumberOfPoints();
+  const vtkIdType nc = input->GetNumberOfCells();
+  if (np >= std::numeric_limits<int32_t>::max())
+  {
+    error = "more than 2^31 points";
+    return false;
+  }
+  this->NumberOfPoints = np;
+  this->Points.resize(3 * np);
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    input->GetPoint(i, &this->Points[3 * i]);
+  }
+  this->Tets.reserve(4 * nc);
+  this->CellIds.reserve(nc);
+  auto* ug = vtkUnstructuredGrid::SafeDownCast(input);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < nc; ++c)
+  {
+    if (input->GetCellType(c) != VTK_TETRA)
+    {
+      continue;
+    }
+    const vtkIdType* pts;
+    vtkIdType n;
+    if (ug)
+    {
+      ug->GetCellPoints(c, n, pts);
+    }
+    else
+    {
+      input->GetCellPoints(c, ids);
+      n = ids->GetNumberOfIds();
+      pts = ids->GetPointer(0);
+    }
+    if (n != 4)
+    {
+      continue;
+    }
+    int32_t v[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      v[k] = static_cast<int32_t>(pts[k]);
+    }
+    // Positive orientation: (p1-p0) . ((p2-p0) x (p3-p0)) > 0.
+    const double* p0 = &this->Points[3 * v[0]];
+    double e[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        e[k][d] = this->Points[3 * v[k + 1] + d] - p0[d];
+      }
+    }
+    const double sixV = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+      e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+      e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+    if (sixV < 0.0)
+    {
+      std::swap(v[1], v[2]);
+    }
+    this->Tets.insert(this->Tets.end(), v, v + 4);
+    this->CellIds.push_back(c);
+  }
+  this->NumberOfTets = static_cast<vtkIdType>(this->CellIds.size());
+  input->GetBounds(this->Bounds);
+
+  if (scalars)
+  {
+    const vtkIdType nt = scalars->GetNumberOfTuples();
+    if (nt == np && !(nt == nc && np != nc))
+    {
+      this->CellScalars = false;
+      this->Scalars.resize(np);
+      for (vtkIdType i = 0; i < np; ++i)
+      {
+        this->Scalars[i] = static_cast<float>(scalars->GetComponent(i, 0));
+      }
+    }
+    else if (nt == nc)
+    {
+      this->CellScalars = true;
+      this->Scalars.resize(this->NumberOfTets);
+      for (vtkIdType t = 0; t < this->NumberOfTets; ++t)
+      {
+        this->Scalars[t] = static_cast<float>(scalars->GetComponent(this->CellIds[t], 0));
+      }
+    }
+    else
+    {
+      error = "the scalar array has " + std::to_string(nt) + " tuples for " +
+        std::to_string(np) + " points and " + std::to_string(nc) + " cells";
+      return false;
+    }
+    double lo = std::numeric_limits<double>::max(), hi = -lo;
+    for (float s : this->Scalars)
+    {
+      if (std::isfinite(s))
+      {
+        lo = std::min<double>(lo, s);
+        hi = std::max<double>(hi, s);
+      }
+    }
+    if (lo > hi)
+    {
+      lo = 0.0;
+      hi = 1.0;
+    }
+    this->ScalarRange[0] = lo;
+    this->ScalarRange[1] = hi;
+  }
+  return true;
+}
+
+const std::vector<double>& PreparedMesh::Circumspheres() const
+{
+  std::lock_guard<std::mutex> guard(this->Lock);
+  if (!this->SphereCache.empty() || this->NumberOfTets == 0)
+  {
+    return this->SphereCache;
+  }
+  this->SphereCache.resize(4 * this->NumberOfTets);
+  vtkSMPTools::For(0, this->NumberOfTets, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      // Centre c = p0 + x with 2 e_k . x = |e_k|^2 (k = 1..3), solved by
+      // Cramer's rule in coordinates relative to p0 (no cancellation).
+      const int32_t* v = &this->Tets[4 * t];
+      const double* p0 = &this->Points[3 * v[0]];
+      double e[3][3], r[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        for (int d = 0; d < 3; ++d)
+        {
+          e[k][d] = this->Points[3 * v[k + 1] + d] - p0[d];
+        }
+        r[k] = 0.5 * (e[k][0] * e[k][0] + e[k][1] * e[k][1] + e[k][2] * e[k][2]);
+      }
+      const double c12[3] = { e[1][1] * e[2][2] - e[1][2] * e[2][1],
+        e[1][2] * e[2][0] - e[1][0] * e[2][2], e[1][0] * e[2][1] - e[1][1] * e[2][0] };
+      const double c20[3] = { e[2][1] * e[0][2] - e[2][2] * e[0][1],
+        e[2][2] * e[0][0] - e[2][0] * e[0][2], e[2][0] * e[0][1] - e[2][1] * e[0][0] };
+      const double c01[3] = { e[0][1] * e[1][2] - e[0][2] * e[1][1],
+        e[0][2] * e[1][0] - e[0][0] * e[1][2], e[0][0] * e[1][1] - e[0][1] * e[1][0] };
+      const double det = e[0][0] * c12[0] + e[0][1] * c12[1] + e[0][2] * c12[2];
+      double* s = &this->SphereCache[4 * t];
+      if (det == 0.0)
+      {
+        // Flat tetrahedron: use the centroid and the farthest vertex.
+        for (int d = 0; d < 3; ++d)
+        {
+          s[d] = p0[d] + 0.25 * (e[0][d] + e[1][d] + e[2][d]);
+        }
+        s[3] = 0.0;
+        for (int k = 0; k < 4; ++k)
+        {
+          const double* p = &this->Points[3 * v[k]];
+          const double dx = p[0] - s[0], dy = p[1] - s[1], dz = p[2] - s[2];
+          s[3] = std::max(s[3], dx * dx + dy * dy + dz * dz);
+        }
+        continue;
+      }
+      double x[3];
+      for (int d = 0; d < 3; ++d)
+      {
+        x[d] = (r[0] * c12[d] + r[1] * c20[d] + r[2] * c01[d]) / det;
+        s[d] = p0[d] + x[d];
+      }
+      s[3] = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
+    }
+  });
+  return this->SphereCache;
+}
+
+const std::vector<double>& PreparedMesh::Centroids() const
+{
+  std::lock_guard<std::mutex> guard(this->Lock);
+  if (!this->CentroidCache.empty() || this->NumberOfTets == 0)
+  {
+    return this->CentroidCache;
+  }
+  this->CentroidCache.resize(3 * this->NumberOfTets);
+  vtkSMPTools::For(0, this->NumberOfTets, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        double sum = 0.0;
+        for (int k = 0; k < 4; ++k)
+        {
+          sum += this->Points[3 * this->Tets[4 * t + k] + d];
+        }
+        this->CentroidCache[3 * t + d] = 0.25 * sum;
+      }
+    }
+  });
+  return this->CentroidCache;
+}
+
+const std::vector<int32_t>& PreparedMesh::Neighbors() const
+{
+  std::lock_guard<std::mutex> guard(this->Lock);
+  if (!this->NeighborCache.empty() || this->NumberOfTets == 0)
+  {
+    return this->NeighborCache;
+  }
+  // Sort the 4n faces by their sorted vertex triple; equal neighbours in the
+  // sorted list are the two sides of an interior face.
+  struct Face
+  {
+    std::array<int32_t, 3> Key;
+    int64_t Slot;  // 4 * tet + opposite vertex
+  };
+  const vtkIdType n = this->NumberOfTets;
+  std::vector<Face> faces(4 * n);
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      const int32_t* v = &this->Tets[4 * t];
+      for (int k = 0; k < 4; ++k)
+      {
+        std::array<int32_t, 3> key;
+        int m = 0;
+        for (int j = 0; j < 4; ++j)
+        {
+          if (j != k)
+          {
+            key[m++] = v[j];
+          }
+        }
+        std::sort(key.begin(), key.end());
+        faces[4 * t + k] = { key, 4 * t + k };
+      }
+    }
+  });
+  vtkSMPTools::Sort(faces.begin(), faces.end(),
+    [](const Face& a, const Face& b) { return a.Key < b.Key || (a.Key == b.Key && a.Slot < b.Slot); });
+  this->NeighborCache.assign(4 * n, -1);
+  for (size_t i = 0; i < faces.size();)
+  {
+    size_t j = i + 1;
+    while (j < faces.size() && faces[j].Key == faces[i].Key)
+    {
+      ++j;
+    }
+    if (j - i == 2)
+    {
+      this->NeighborCache[faces[i].Slot] = static_cast<int32_t>(faces[i + 1].Slot / 4);
+      this->NeighborCache[faces[i + 1].Slot] = static_cast<int32_t>(faces[i].Slot / 4);
+    }
+    i = j;
+  }
+  return this->NeighborCache;
+}
+
+vtkIdType PreparedMesh::DelaunayViolations() const
+{
+  {
+    std::lock_guard<std::mutex> guard(this->Lock);
+    if (this->ViolationCache >= 0)
+    {
+      return this->ViolationCache;
+    }
+  }
+  const auto& spheres = this->Circumspheres();
+  const auto& nb = this->Neighbors();
+  vtkIdType violations = 0;
+  for (vtkIdType t = 0; t < this->NumberOfTets; ++t)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      const int32_t u = nb[4 * t + k];
+      if (u < t)
+      {
+        continue;  // boundary, or counted from the other side
+      }
+      // The vertex of u not on the shared face.
+      const int32_t* vu = &this->Tets[4 * u];
+      const int32_t* vt = &this->Tets[4 * t];
+      int32_t apex = -1;
+      for (int j = 0; j < 4 && apex < 0; ++j)
+      {
+        if (vu[j] != vt[(k + 1) % 4] && vu[j] != vt[(k + 2) % 4] && vu[j] != vt[(k + 3) % 4])
+        {
+          apex = vu[j];
+        }
+      }
+      const double* s = &spheres[4 * t];
+      const double* p = &this->Points[3 * apex];
+      const double dx = p[0] - s[0], dy = p[1] - s[1], dz = p[2] - s[2];
+      if (dx * dx + dy * dy + dz * dz <= s[3] * (1.0 + 1e-9))
+      {
+        ++violations;
+      }
+    }
+  }
+  std::lock_guard<std::mutex> guard(this->Lock);
+  this->ViolationCache = violations;
+  return violations;
+}
+
+}

@@ -1,0 +1,63 @@
+// The view-independent part of step I, cached in flat arrays: vertex
+// coordinates, connectivity of positively oriented tetrahedra, one scalar
+// per point or per cell, and, built on first use, the circumscribing
+// spheres, centroids and face adjacency that the visibility sorts need.
+
+#ifndef tetflowPreparedMesh_h
+#define tetflowPreparedMesh_h
+
+#include "vtkType.h"
+
+#include <cstdint>
+#include <mutex>
+#include <string>
+#include <vector>
+
+class vtkDataSet;
+class vtkDataArray;
+
+namespace tetflow
+{
+
+struct PreparedMesh
+{
+  PreparedMesh() = default;
+  PreparedMesh(const PreparedMesh&) = delete;
+  PreparedMesh& operator=(const PreparedMesh&) = delete;
+
+  vtkIdType NumberOfPoints = 0;
+  vtkIdType NumberOfTets = 0;
+  std::vector<double> Points;       // 3 per point
+  std::vector<int32_t> Tets;        // 4 per tetrahedron
+  std::vector<vtkIdType> CellIds;   // tetrahedron -> cell id of the dataset it came from
+  std::vector<float> Scalars;       // per point, or per tetrahedron when CellScalars
+  bool CellScalars = false;
+  double Bounds[6] = { 0, 0, 0, 0, 0, 0 };
+  double ScalarRange[2] = { 0, 1 };
+
+  /** Copies the tetrahedra of a dataset (other cells are skipped) and,
+   *  if scalars is given, its values (point or cell, by tuple count).
+   *  Returns false with a message when the input cannot be used. */
+  bool Build(vtkDataSet* input, vtkDataArray* scalars, std::string& error);
+
+  // Lazily built helpers (thread-safe).
+  const std::vector<double>& Circumspheres() const;  // cx, cy, cz, r^2 per tet
+  const std::vector<double>& Centroids() const;      // x, y, z per tet
+  /** Neighbour across the face opposite vertex k (4 per tet), -1 on the
+   *  boundary or where more than two tetrahedra share a face. */
+  const std::vector<int32_t>& Neighbors() const;
+  /** Interior faces whose opposite vertex lies inside or on the other tet's
+   *  circumsphere (relative tolerance 1e-9): zero for a strict Delaunay mesh. */
+  vtkIdType DelaunayViolations() const;
+
+private:
+  mutable std::mutex Lock;
+  mutable std::vector<double> SphereCache;
+  mutable std::vector<double> CentroidCache;
+  mutable std::vector<int32_t> NeighborCache;
+  mutable vtkIdType ViolationCache = -1;
+};
+
+}
+
+#endif

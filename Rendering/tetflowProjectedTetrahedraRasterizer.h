@@ -1,0 +1,76 @@
+// Steps III-VI of the paper's Figure 1 for one renderer board: classify each
+// tetrahedron's projection (Shirley-Tuchman classes 1-4), split it into 1-4
+// triangles around the thick vertex, scan-convert them, and at every covered
+// pixel integrate the ray segment through the tetrahedron exactly.
+//
+// Per pixel, the two faces bounding the triangle give the entry and exit
+// parameters t = n.(q - o) / n.d of the pixel's ray o + t d (o on the near
+// plane, o + d on the far plane, both affine in the pixel indices, so each
+// face costs one division).  The scalar is linear in the tetrahedron, hence
+// linear in t, and the transfer function is integrated exactly between the
+// two scalars (tetflowRaySegmentIntegral.h).  Tetrahedra that cross the near
+// plane are clipped, not dropped: their pixels take the general path, which
+// intersects the ray with all four face half-spaces and with [0, t_max].
+//
+// The screen is cut into tiles; the front-to-back order is binned into
+// per-tile lists, and tiles are rendered in parallel (vtkSMPTools).  Each
+// pixel belongs to one tile and sees its tetrahedra in visibility order, so
+// the result does not depend on the number of threads.
+
+#ifndef tetflowProjectedTetrahedraRasterizer_h
+#define tetflowProjectedTetrahedraRasterizer_h
+
+#include "tetflowTransferFunction.h"
+#include "vtkTetFlowVisibilitySort.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+class vtkCamera;
+class vtkMatrix4x4;
+
+namespace tetflow
+{
+struct PreparedMesh;
+
+struct FrameStatistics
+{
+  vtkIdType Tetrahedra = 0;          // in the mesh
+  vtkIdType RenderedTetrahedra = 0;  // not culled
+  vtkIdType ClassCounts[5] = { 0, 0, 0, 0, 0 };  // [0] clipped at the near plane, [1..4] classes
+  vtkIdType Triangles = 0;
+  vtkIdType Fragments = 0;           // pixel-tetrahedron integrations
+  vtkIdType CycleBreaks = 0;
+  double SortSeconds = 0, ProjectSeconds = 0, BinSeconds = 0, RasterSeconds = 0, TotalSeconds = 0;
+  std::string SortName;
+};
+
+class ProjectedTetrahedraRasterizer
+{
+public:
+  /** Renders mesh into rgba (width*height*4 floats, premultiplied, row 0 at
+   *  the bottom), cleared first.  depth: optional window depth values in
+   *  [0, 1] (width*height) of opaque geometry that the rays stop at.
+   *  modelToWorld may be null.  Returns false with error set on bad input. */
+  bool Render(const PreparedMesh& mesh, const TransferFunction& tf, vtkTetFlowVisibilitySort* sort,
+    vtkCamera* camera, vtkMatrix4x4* modelToWorld, int width, int height, const float* depth,
+    float* rgba, FrameStatistics& stats, std::string& error);
+
+  int TileSize = 32;
+
+private:
+  // Per-frame buffers, kept between frames to avoid allocation.
+  std::vector<double> Screen;   // x, y per point (pixel units, centre of pixel i at x = i)
+  std::vector<float> NearClip;  // z + w in clip space (>= 0: in front of the near plane)
+  std::vector<float> FarClip;   // w - z
+  std::vector<int32_t> Order;
+  std::vector<int32_t> TileRange;  // 4 per tet: tx0, ty0, tx1, ty1 (tx0 < 0: culled)
+  std::vector<uint8_t> Clipped;
+  std::vector<int32_t> TileStart, TileItems;
+  std::vector<float> RayLength, MaxT;
+};
+
+}
+
+#endif

@@ -1,0 +1,222 @@
+#include "tetflowTransferFunction.h"
+#include "tetflowRaySegmentIntegral.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace tetflow
+{
+namespace
+{
+struct Sampler
+{
+  vtkColorTransferFunction* Color = nullptr;
+  vtkPiecewiseFunction* Gray = nullptr;
+  vtkPiecewiseFunction* Opacity = nullptr;
+  double UnitDistance = 1.0;
+  void operator()(double s, float out[4]) const
+  {
+    double rgb[3] = { 1.0, 1.0, 1.0 };
+    if (this->Color)
+    {
+      this->Color->GetColor(s, rgb);
+    }
+    else if (this->Gray)
+    {
+      rgb[0] = rgb[1] = rgb[2] = this->Gray->GetValue(s);
+    }
+    const double opacity = this->Opacity ? this->Opacity->GetValue(s) : 1.0;
+    out[0] = static_cast<float>(rgb[0]);
+    out[1] = static_cast<float>(rgb[1]);
+    out[2] = static_cast<float>(rgb[2]);
+    out[3] = static_cast<float>(std::max(0.0, opacity) / this->UnitDistance);
+  }
+};
+
+// Recursively splits [x0, x1] until the chord is within tol of the function
+// at the midpoint (only used where VTK's interpolation is not linear).
+void Refine(const Sampler& f, double x0, const float v0[4], double x1, const float v1[4],
+  double tol, int depth, std::vector<double>& xs)
+{
+  const double xm = 0.5 * (x0 + x1);
+  float vm[4];
+  f(xm, vm);
+  double err = 0.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    err = std::max(err, std::fabs(0.5 * (v0[c] + v1[c]) - vm[c]));
+  }
+  const double scale = std::max({ 1e-30, std::fabs(double(v0[3])), std::fabs(double(v1[3])), std::fabs(double(vm[3])) });
+  err = std::max(err, std::fabs(0.5 * (v0[3] + v1[3]) - vm[3]) / scale);
+  if (depth <= 0 || err <= tol)
+  {
+    return;
+  }
+  Refine(f, x0, v0, xm, vm, tol, depth - 1, xs);
+  xs.push_back(xm);
+  Refine(f, xm, vm, x1, v1, tol, depth - 1, xs);
+}
+
+bool IsLinearBetweenNodes(vtkPiecewiseFunction* pf)
+{
+  double node[4];
+  for (int i = 0; pf && i < pf->GetSize(); ++i)
+  {
+    pf->GetNodeValue(i, node);
+    if (node[2] != 0.5 || node[3] != 0.0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+}
+
+void TransferFunction::Build(vtkVolumeProperty* property, const double range[2])
+{
+  Sampler f;
+  f.Opacity = property->GetScalarOpacity(0);
+  f.UnitDistance = std::max(1e-30, property->GetScalarOpacityUnitDistance(0));
+  bool linear = IsLinearBetweenNodes(f.Opacity);
+  std::set<double> nodes = { range[0], range[1] };
+  double node[6];
+  if (property->GetColorChannels(0) == 3)
+  {
+    f.Color = property->GetRGBTransferFunction(0);
+    linear = linear && f.Color->GetColorSpace() == VTK_CTF_RGB;
+    for (int i = 0; i < f.Color->GetSize(); ++i)
+    {
+      f.Color->GetNodeValue(i, node);
+      nodes.insert(node[0]);
+      linear = linear && node[4] == 0.5 && node[5] == 0.0;
+    }
+  }
+  else
+  {
+    f.Gray = property->GetGrayTransferFunction(0);
+    linear = linear && IsLinearBetweenNodes(f.Gray);
+    for (int i = 0; i < f.Gray->GetSize(); ++i)
+    {
+      f.Gray->GetNodeValue(i, node);
+      nodes.insert(node[0]);
+    }
+  }
+  for (int i = 0; i < f.Opacity->GetSize(); ++i)
+  {
+    f.Opacity->GetNodeValue(i, node);
+    nodes.insert(node[0]);
+  }
+
+  std::vector<double> base(nodes.begin(), nodes.end());
+  this->X.clear();
+  this->RGBT.clear();
+  std::vector<double> xs;
+  for (size_t i = 0; i < base.size(); ++i)
+  {
+    xs.push_back(base[i]);
+    if (!linear && i + 1 < base.size())
+    {
+      float v0[4], v1[4];
+      f(base[i], v0);
+      f(base[i + 1], v1);
+      Refine(f, base[i], v0, base[i + 1], v1, 1e-4, 10, xs);
+    }
+  }
+  this->X = xs;
+  this->RGBT.resize(4 * xs.size());
+  this->AllZeroAttenuation = true;
+  for (size_t i = 0; i < xs.size(); ++i)
+  {
+    f(xs[i], &this->RGBT[4 * i]);
+    this->AllZeroAttenuation = this->AllZeroAttenuation && this->RGBT[4 * i + 3] <= 0.0f;
+  }
+}
+
+int TransferFunction::Interval(double s) const
+{
+  const int n = static_cast<int>(this->X.size());
+  if (s < this->X[0])
+  {
+    return -1;
+  }
+  const int i = static_cast<int>(std::upper_bound(this->X.begin(), this->X.end(), s) - this->X.begin()) - 1;
+  return std::min(i, n - 1);
+}
+
+void TransferFunction::Evaluate(double s, float out[4]) const
+{
+  const int n = static_cast<int>(this->X.size());
+  const int i = this->Interval(s);
+  if (i < 0 || i >= n - 1)
+  {
+    const float* v = &this->RGBT[4 * (i < 0 ? 0 : n - 1)];
+    out[0] = v[0];
+    out[1] = v[1];
+    out[2] = v[2];
+    out[3] = v[3];
+    return;
+  }
+  const double w = (s - this->X[i]) / (this->X[i + 1] - this->X[i]);
+  const float* v0 = &this->RGBT[4 * i];
+  const float* v1 = &this->RGBT[4 * i + 4];
+  for (int c = 0; c < 4; ++c)
+  {
+    out[c] = static_cast<float>(v0[c] + w * (v1[c] - v0[c]));
+  }
+}
+
+void TransferFunction::IntegrateSegment(double sf, double sb, double length, double rgba[4]) const
+{
+  float front[4], back[4];
+  this->Evaluate(sf, front);
+  const int n = static_cast<int>(this->X.size());
+  const double ds = sb - sf;
+  if (ds == 0.0 || n < 2)
+  {
+    IntegrateLinearPiece(length, front, front, rgba);
+    return;
+  }
+  // Walk the nodes strictly between sf and sb, in the ray's direction.
+  double u0 = 0.0;
+  const double inv = 1.0 / ds;
+  if (ds > 0.0)
+  {
+    for (int k = this->Interval(sf) + 1; k < n && this->X[k] < sb; ++k)
+    {
+      if (this->X[k] <= sf)
+      {
+        continue;
+      }
+      const double u1 = (this->X[k] - sf) * inv;
+      const float* node = &this->RGBT[4 * k];
+      IntegrateLinearPiece(length * (u1 - u0), front, node, rgba);
+      std::copy(node, node + 4, front);
+      u0 = u1;
+    }
+  }
+  else
+  {
+    int k = this->Interval(sf);
+    if (k >= 0 && this->X[k] == sf)
+    {
+      --k;
+    }
+    for (; k >= 0 && this->X[k] > sb; --k)
+    {
+      const double u1 = (this->X[k] - sf) * inv;
+      const float* node = &this->RGBT[4 * k];
+      IntegrateLinearPiece(length * (u1 - u0), front, node, rgba);
+      std::copy(node, node + 4, front);
+      u0 = u1;
+    }
+  }
+  this->Evaluate(sb, back);
+  IntegrateLinearPiece(length * (1.0 - u0), front, back, rgba);
+}
+
+}

@@ -1,0 +1,67 @@
+// What the image filter and the mapper share: preprocessing of the input
+// (vtkTetrahedralMeshPreprocessor), the prepared mesh, the transfer function
+// and the visibility sort, each cached until its input changes, and one
+// frame rendered through the rasterizer.
+
+#ifndef tetflowVolumeRenderEngine_h
+#define tetflowVolumeRenderEngine_h
+
+#include "tetflowPreparedMesh.h"
+#include "tetflowProjectedTetrahedraRasterizer.h"
+#include "tetflowTransferFunction.h"
+
+#include "vtkSmartPointer.h"
+
+#include <memory>
+#include <string>
+
+class vtkDataArray;
+class vtkDataSet;
+class vtkTetFlowVisibilitySort;
+class vtkVolumeProperty;
+
+namespace tetflow
+{
+
+enum class SortMethod
+{
+  Automatic = 0,     // circumsphere where the mesh is Delaunay, topological elsewhere
+  Circumsphere = 1,
+  Topological = 2,
+  Centroid = 3
+};
+
+class VolumeRenderEngine
+{
+public:
+  VolumeRenderEngine();
+  ~VolumeRenderEngine();
+
+  /** Prepares (or reuses) the mesh of a dataset and its scalar array, which
+   *  must be point or cell data of it (one component is used: the first). */
+  bool SetInput(vtkDataSet* input, vtkDataArray* scalars, std::string& error);
+
+  bool Render(vtkVolumeProperty* property, vtkCamera* camera, vtkMatrix4x4* modelToWorld,
+    int width, int height, const float* depth, float* rgba, std::string& error);
+
+  SortMethod Method = SortMethod::Automatic;
+  FrameStatistics Stats;
+  std::string SortReason;  // why the automatic choice was made
+  const PreparedMesh& Mesh() const { return *this->Prepared; }
+
+private:
+  std::unique_ptr<PreparedMesh> Prepared;
+  vtkDataSet* PreparedInput = nullptr;
+  vtkDataArray* PreparedScalars = nullptr;
+  vtkMTimeType PreparedTime = 0;
+  TransferFunction TF;
+  vtkVolumeProperty* TFProperty = nullptr;
+  vtkMTimeType TFTime = 0;
+  double TFRange[2] = { 0, 0 };
+  vtkSmartPointer<vtkTetFlowVisibilitySort> Sorts[4];
+  ProjectedTetrahedraRasterizer Rasterizer;
+};
+
+}
+
+#endif

@@ -1,0 +1,48 @@
+/**
+ * @class   vtkCircumsphereVisibilitySort
+ * @brief   The paper's sort (Section 4, after Cignoni et al.): tetrahedra in
+ *          order of the power distance of the eye to their circumscribing
+ *          spheres.
+ *
+ * For a sphere (c, r) and the eye e the power distance is |e - c|^2 - r^2
+ * (the squared tangential distance when e is outside).  For a Delaunay
+ * tetrahedralization the ascending order is a correct front-to-back
+ * visibility order from any view point (Edelsbrunner's acyclicity theorem
+ * for regular triangulations); for other meshes it is not (the paper's
+ * Figure 5: the five tetrahedra of a split cube share one sphere).  Under
+ * parallel projection the eye recedes to infinity along -d and the order
+ * becomes that of d . c.  O(n) per frame with a radix sort; the spheres are
+ * computed once per mesh.
+ */
+
+#ifndef vtkCircumsphereVisibilitySort_h
+#define vtkCircumsphereVisibilitySort_h
+
+#include "tetflowRenderingModule.h"
+#include "vtkTetFlowVisibilitySort.h"
+
+class TETFLOWRENDERING_EXPORT vtkCircumsphereVisibilitySort : public vtkTetFlowVisibilitySort
+{
+public:
+  static vtkCircumsphereVisibilitySort* New();
+  vtkTypeMacro(vtkCircumsphereVisibilitySort, vtkTetFlowVisibilitySort);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void ComputeOrder(const tetflow::PreparedMesh& mesh, const tetflow::ViewPoint& view,
+    std::vector<int32_t>& frontToBack) override;
+
+  /** The sort keys alone (ascending = front to back). */
+  static void ComputeKeys(
+    const tetflow::PreparedMesh& mesh, const tetflow::ViewPoint& view, std::vector<float>& keys);
+
+protected:
+  vtkCircumsphereVisibilitySort() = default;
+  ~vtkCircumsphereVisibilitySort() override = default;
+
+private:
+  std::vector<float> Keys;
+  vtkCircumsphereVisibilitySort(const vtkCircumsphereVisibilitySort&) = delete;
+  void operator=(const vtkCircumsphereVisibilitySort&) = delete;
+};
+
+#endif

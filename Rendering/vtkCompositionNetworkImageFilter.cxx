@@ -1,0 +1,310 @@
+#include "vtkCompositionNetworkImageFilter.h"
+#include "tetflowVolumeRenderEngine.h"
+
+#include "vtkCamera.h"
+#include "vtkDataSet.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkCellData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTetrahedralMeshPreprocessor.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+vtkStandardNewMacro(vtkCompositionNetworkImageFilter);
+vtkCxxSetObjectMacro(vtkCompositionNetworkImageFilter, Camera, vtkCamera);
+vtkCxxSetObjectMacro(vtkCompositionNetworkImageFilter, VolumeProperty, vtkVolumeProperty);
+vtkCxxSetObjectMacro(vtkCompositionNetworkImageFilter, ModelMatrix, vtkMatrix4x4);
+
+vtkCompositionNetworkImageFilter::vtkCompositionNetworkImageFilter()
+  : Engine(new tetflow::VolumeRenderEngine)
+  , Preprocessor(vtkTetrahedralMeshPreprocessor::New())
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(1);
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS,
+    vtkDataSetAttributes::SCALARS);
+}
+
+vtkCompositionNetworkImageFilter::~vtkCompositionNetworkImageFilter()
+{
+  this->SetCamera(nullptr);
+  this->SetVolumeProperty(nullptr);
+  this->SetModelMatrix(nullptr);
+  this->Preprocessor->Delete();
+}
+
+vtkTetrahedralMeshPreprocessor* vtkCompositionNetworkImageFilter::GetPreprocessor()
+{
+  return this->Preprocessor;
+}
+
+vtkMTimeType vtkCompositionNetworkImageFilter::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  if (this->Camera)
+  {
+    t = std::max(t, this->Camera->GetMTime());
+  }
+  if (this->VolumeProperty)
+  {
+    t = std::max(t, this->VolumeProperty->GetMTime());
+    if (this->VolumeProperty->GetScalarOpacity(0))
+    {
+      t = std::max(t, this->VolumeProperty->GetScalarOpacity(0)->GetMTime());
+    }
+    if (this->VolumeProperty->GetColorChannels(0) == 3)
+    {
+      t = std::max(t, this->VolumeProperty->GetRGBTransferFunction(0)->GetMTime());
+    }
+    else
+    {
+      t = std::max(t, this->VolumeProperty->GetGrayTransferFunction(0)->GetMTime());
+    }
+  }
+  if (this->ModelMatrix)
+  {
+    t = std::max(t, this->ModelMatrix->GetMTime());
+  }
+  return t;
+}
+
+int vtkCompositionNetworkImageFilter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  return 1;
+}
+
+int vtkCompositionNetworkImageFilter::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int w = std::max(1, this->Size[0]), h = std::max(1, this->Size[1]);
+  int extent[6] = { 0, w - 1, 0, h - 1, 0, 0 };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 4);
+  return 1;
+}
+
+namespace
+{
+// vtkRenderer::ResetCameraClippingRange for one bounding box.
+void FitClippingRange(vtkCamera* camera, const double bounds[6], vtkMatrix4x4* model)
+{
+  double vn[3], pos[3];
+  camera->GetViewPlaneNormal(vn);
+  camera->GetPosition(pos);
+  const double a = -vn[0], b = -vn[1], c = -vn[2];
+  const double d = -(a * pos[0] + b * pos[1] + c * pos[2]);
+  double range[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (int k = 0; k < 8; ++k)
+  {
+    double p[4] = { bounds[k & 1], bounds[2 + ((k >> 1) & 1)], bounds[4 + ((k >> 2) & 1)], 1.0 };
+    if (model)
+    {
+      model->MultiplyPoint(p, p);
+      for (int i = 0; i < 3; ++i)
+      {
+        p[i] /= p[3];
+      }
+    }
+    const double dist = a * p[0] + b * p[1] + c * p[2] + d;
+    range[0] = std::min(range[0], dist);
+    range[1] = std::max(range[1], dist);
+  }
+  range[0] = 0.99 * range[0] - (range[1] - range[0]) * 0.005;
+  range[1] = 1.01 * range[1] + (range[1] - range[0]) * 0.005;
+  if (range[1] <= 0.0)
+  {
+    range[1] = 1.0;
+  }
+  range[0] = std::max(range[0], 0.001 * range[1]);
+  camera->SetClippingRange(range);
+}
+}
+
+int vtkCompositionNetworkImageFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  if (!this->Camera || !this->VolumeProperty)
+  {
+    vtkErrorMacro("A camera and a volume property are required.");
+    return 0;
+  }
+  if (this->Size[0] < 1 || this->Size[1] < 1 || this->Size[0] > 16384 || this->Size[1] > 16384)
+  {
+    vtkErrorMacro("Image size " << this->Size[0] << " x " << this->Size[1]
+                                << " is outside 1..16384.");
+    return 0;
+  }
+  if (this->NumberOfRenderers != 1)
+  {
+    vtkErrorMacro("NumberOfRenderers " << this->NumberOfRenderers
+                                       << ": only one renderer board is implemented.");
+    return 0;
+  }
+  if (!input)
+  {
+    vtkErrorMacro("No input.");
+    return 0;
+  }
+
+  // Step I (cached by the pipeline while the input and the array choice
+  // stay the same).
+  const auto start = std::chrono::steady_clock::now();
+  vtkInformation* request = this->GetInputArrayInformation(0);
+  std::string key;
+  if (request->Has(vtkDataObject::FIELD_NAME()))
+  {
+    key = std::string("name:") + request->Get(vtkDataObject::FIELD_NAME());
+  }
+  if (request->Has(vtkDataObject::FIELD_ATTRIBUTE_TYPE()))
+  {
+    key += ":attribute:" + std::to_string(request->Get(vtkDataObject::FIELD_ATTRIBUTE_TYPE()));
+  }
+  if (request->Has(vtkDataObject::FIELD_ASSOCIATION()))
+  {
+    key += ":association:" + std::to_string(request->Get(vtkDataObject::FIELD_ASSOCIATION()));
+  }
+  if (key != this->ArrayRequestKey)
+  {
+    this->Preprocessor->GetInputArrayInformation(0)->Copy(request);
+    this->Preprocessor->Modified();
+    this->ArrayRequestKey = key;
+  }
+  if (this->Preprocessor->GetInput() != input)
+  {
+    this->Preprocessor->SetInputData(input);
+  }
+  const vtkMTimeType before = this->Preprocessor->GetOutput()->GetMTime();
+  this->Preprocessor->Update();
+  if (this->Preprocessor->GetErrorCode() ||
+    this->Preprocessor->GetExecutive()->GetNumberOfOutputPorts() == 0)
+  {
+    vtkErrorMacro("Preprocessing failed.");
+    return 0;
+  }
+  vtkUnstructuredGrid* tets = this->Preprocessor->GetOutput();
+  vtkDataArray* scalars = this->Preprocessor->GetCellScalars()
+    ? tets->GetCellData()->GetScalars()
+    : tets->GetPointData()->GetScalars();
+  if (!scalars || tets->GetNumberOfPoints() == 0)
+  {
+    vtkErrorMacro("The input has nothing to render (no 3D cells or no scalars).");
+    return 0;
+  }
+  std::string error;
+  if (!this->Engine->SetInput(tets, scalars, error))
+  {
+    vtkErrorMacro("Cannot prepare the mesh: " << error);
+    return 0;
+  }
+  this->PreprocessTime = tets->GetMTime() != before
+    ? std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
+    : 0.0;
+
+  vtkNew<vtkCamera> camera;
+  camera->DeepCopy(this->Camera);
+  if (this->ResetClippingRange)
+  {
+    double bounds[6];
+    tets->GetBounds(bounds);
+    FitClippingRange(camera, bounds, this->ModelMatrix);
+  }
+
+  const int w = this->Size[0], h = this->Size[1];
+  output->SetExtent(0, w - 1, 0, h - 1, 0, 0);
+  vtkNew<vtkFloatArray> rgba;
+  rgba->SetName("RGBA");
+  rgba->SetNumberOfComponents(4);
+  rgba->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
+  this->Engine->Method = static_cast<tetflow::SortMethod>(this->SortMethod);
+  if (!this->Engine->Render(this->VolumeProperty, camera, this->ModelMatrix, w, h, nullptr,
+        rgba->GetPointer(0), error))
+  {
+    vtkErrorMacro("Rendering failed: " << error);
+    return 0;
+  }
+  output->GetPointData()->SetScalars(rgba);
+  return 1;
+}
+
+vtkIdType vtkCompositionNetworkImageFilter::GetNumberOfTetrahedra()
+{
+  return this->Engine->Stats.Tetrahedra;
+}
+vtkIdType vtkCompositionNetworkImageFilter::GetNumberOfRenderedTetrahedra()
+{
+  return this->Engine->Stats.RenderedTetrahedra;
+}
+vtkIdType vtkCompositionNetworkImageFilter::GetClassCount(int c)
+{
+  return (c >= 0 && c <= 4) ? this->Engine->Stats.ClassCounts[c] : 0;
+}
+vtkIdType vtkCompositionNetworkImageFilter::GetNumberOfTriangles()
+{
+  return this->Engine->Stats.Triangles;
+}
+vtkIdType vtkCompositionNetworkImageFilter::GetNumberOfFragments()
+{
+  return this->Engine->Stats.Fragments;
+}
+vtkIdType vtkCompositionNetworkImageFilter::GetNumberOfCycleBreaks()
+{
+  return this->Engine->Stats.CycleBreaks;
+}
+double vtkCompositionNetworkImageFilter::GetSortTime()
+{
+  return this->Engine->Stats.SortSeconds;
+}
+double vtkCompositionNetworkImageFilter::GetProjectionTime()
+{
+  return this->Engine->Stats.ProjectSeconds;
+}
+double vtkCompositionNetworkImageFilter::GetBinningTime()
+{
+  return this->Engine->Stats.BinSeconds;
+}
+double vtkCompositionNetworkImageFilter::GetRasterTime()
+{
+  return this->Engine->Stats.RasterSeconds;
+}
+double vtkCompositionNetworkImageFilter::GetFrameTime()
+{
+  return this->Engine->Stats.TotalSeconds;
+}
+const char* vtkCompositionNetworkImageFilter::GetSortName()
+{
+  this->SortNameCache = this->Engine->Stats.SortName;
+  return this->SortNameCache.c_str();
+}
+const char* vtkCompositionNetworkImageFilter::GetSortReason()
+{
+  this->SortReasonCache = this->Engine->SortReason;
+  return this->SortReasonCache.c_str();
+}
+
+void vtkCompositionNetworkImageFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Size: " << this->Size[0] << " x " << this->Size[1] << "\n";
+  os << indent << "NumberOfRenderers: " << this->NumberOfRenderers << "\n";
+  os << indent << "SortMethod: " << this->SortMethod << "\n";
+  os << indent << "ResetClippingRange: " << this->ResetClippingRange << "\n";
+  os << indent << "Camera: " << this->Camera << "\n";
+  os << indent << "VolumeProperty: " << this->VolumeProperty << "\n";
+}

@@ -1,0 +1,156 @@
+/**
+ * @class   vtkCompositionNetworkImageFilter
+ * @brief   Renders a tetrahedral volume for a camera into a vtkImageData,
+ *          with no window and no X server.
+ *
+ * The whole projected-tetrahedra pipeline of Wittenbrink (1998), Figure 1:
+ * step I (vtkTetrahedralMeshPreprocessor: any cells in, clean tetrahedra
+ * out), step II (a TetFlow visibility sort: by default the circumscribing
+ * sphere sort where the mesh is Delaunay, the topological sort elsewhere),
+ * steps III-VI (Shirley-Tuchman classification and scan conversion with
+ * the exact ray-segment integral per pixel).  The composition-network steps
+ * (NumberOfRenderers > 1) build on the same renderer.
+ *
+ * Input: a vtkDataSet with 3D cells and a scalar, chosen with
+ * SetInputArrayToProcess(0, 0, 0, association, name) (default: the active
+ * point scalars).  Parameters: Camera (required), VolumeProperty (required;
+ * colour or gray transfer function, scalar opacity and
+ * ScalarOpacityUnitDistance of component 0, with the attenuation convention
+ * of vtkUnstructuredGridLinearRayIntegrator: opacity / unit distance),
+ * Size (pixels), SortMethod, ResetClippingRange.
+ * Output: vtkImageData of Size[0] x Size[1] x 1 with the point array "RGBA"
+ * (4 floats, premultiplied by alpha, over a transparent background).
+ */
+
+#ifndef vtkCompositionNetworkImageFilter_h
+#define vtkCompositionNetworkImageFilter_h
+
+#include "tetflowRenderingModule.h"
+#include "vtkImageAlgorithm.h"
+
+#include <memory>
+#include <string>
+
+class vtkCamera;
+class vtkMatrix4x4;
+class vtkTetrahedralMeshPreprocessor;
+class vtkVolumeProperty;
+
+namespace tetflow
+{
+class VolumeRenderEngine;
+}
+
+class TETFLOWRENDERING_EXPORT vtkCompositionNetworkImageFilter : public vtkImageAlgorithm
+{
+public:
+  static vtkCompositionNetworkImageFilter* New();
+  vtkTypeMacro(vtkCompositionNetworkImageFilter, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum SortMethods
+  {
+    SORT_AUTOMATIC = 0,
+    SORT_CIRCUMSPHERE = 1,
+    SORT_TOPOLOGICAL = 2,
+    SORT_CENTROID = 3
+  };
+
+  ///@{
+  /** The camera to render for (required). */
+  virtual void SetCamera(vtkCamera*);
+  vtkGetObjectMacro(Camera, vtkCamera);
+  ///@}
+
+  ///@{
+  /** Transfer functions and unit distance (required). */
+  virtual void SetVolumeProperty(vtkVolumeProperty*);
+  vtkGetObjectMacro(VolumeProperty, vtkVolumeProperty);
+  ///@}
+
+  ///@{
+  /** Optional model-to-world matrix of the volume (like vtkVolume's). */
+  virtual void SetModelMatrix(vtkMatrix4x4*);
+  vtkGetObjectMacro(ModelMatrix, vtkMatrix4x4);
+  ///@}
+
+  ///@{
+  /** Image size in pixels, each in 1..16384.  Default 512 x 512. */
+  vtkSetVector2Macro(Size, int);
+  vtkGetVector2Macro(Size, int);
+  ///@}
+
+  ///@{
+  /** Number of simulated renderer boards.  Only 1 is implemented so far. */
+  vtkSetMacro(NumberOfRenderers, int);
+  vtkGetMacro(NumberOfRenderers, int);
+  ///@}
+
+  ///@{
+  /** Visibility sort: SORT_AUTOMATIC (default), SORT_CIRCUMSPHERE,
+   *  SORT_TOPOLOGICAL or SORT_CENTROID. */
+  vtkSetClampMacro(SortMethod, int, SORT_AUTOMATIC, SORT_CENTROID);
+  vtkGetMacro(SortMethod, int);
+  ///@}
+
+  ///@{
+  /** Fit the near and far planes to the data before rendering, as
+   *  vtkRenderer::ResetCameraClippingRange does (the camera itself is not
+   *  changed).  Default on. */
+  vtkSetMacro(ResetClippingRange, bool);
+  vtkGetMacro(ResetClippingRange, bool);
+  vtkBooleanMacro(ResetClippingRange, bool);
+  ///@}
+
+  ///@{
+  /** Statistics of the last frame. */
+  vtkIdType GetNumberOfTetrahedra();
+  vtkIdType GetNumberOfRenderedTetrahedra();
+  /** Tetrahedra per Shirley-Tuchman class 1..4; 0: clipped by the near plane. */
+  vtkIdType GetClassCount(int projectionClass);
+  vtkIdType GetNumberOfTriangles();
+  vtkIdType GetNumberOfFragments();
+  vtkIdType GetNumberOfCycleBreaks();
+  double GetSortTime();
+  double GetProjectionTime();
+  double GetBinningTime();
+  double GetRasterTime();
+  double GetFrameTime();
+  const char* GetSortName();
+  const char* GetSortReason();
+  /** Time of the last preprocessing (step I), seconds; 0 when cached. */
+  vtkGetMacro(PreprocessTime, double);
+  ///@}
+
+  /** The preprocessor of step I (for its counts of degenerate tets etc.). */
+  vtkTetrahedralMeshPreprocessor* GetPreprocessor();
+
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkCompositionNetworkImageFilter();
+  ~vtkCompositionNetworkImageFilter() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  vtkCamera* Camera = nullptr;
+  vtkVolumeProperty* VolumeProperty = nullptr;
+  vtkMatrix4x4* ModelMatrix = nullptr;
+  int Size[2] = { 512, 512 };
+  int NumberOfRenderers = 1;
+  int SortMethod = SORT_AUTOMATIC;
+  bool ResetClippingRange = true;
+  double PreprocessTime = 0.0;
+
+private:
+  std::unique_ptr<tetflow::VolumeRenderEngine> Engine;
+  vtkTetrahedralMeshPreprocessor* Preprocessor;
+  std::string SortNameCache, SortReasonCache, ArrayRequestKey;
+
+  vtkCompositionNetworkImageFilter(const vtkCompositionNetworkImageFilter&) = delete;
+  void operator=(const vtkCompositionNetworkImageFilter&) = delete;
+};
+
+#endif

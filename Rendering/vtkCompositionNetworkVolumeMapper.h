@@ -1,0 +1,88 @@
+/**
+ * @class   vtkCompositionNetworkVolumeMapper
+ * @brief   Drop-in replacement for vtkProjectedTetrahedraMapper and
+ *          vtkUnstructuredGridVolumeRayCastMapper: exact projected
+ *          tetrahedra in software, for any number of simulated renderers.
+ *
+ * Put it in a vtkVolume like VTK's unstructured-grid mappers.  It honours the
+ * vtkVolumeProperty of the volume (colour or gray transfer function, scalar
+ * opacity, ScalarOpacityUnitDistance; attenuation = opacity / unit distance
+ * as in vtkUnstructuredGridLinearRayIntegrator), the volume's matrix, the
+ * mapper's scalar selection (ScalarMode, SelectScalarArray), and opaque
+ * geometry already in the depth buffer: rays stop at it, and the volume is
+ * blended over it with premultiplied alpha.
+ *
+ * Internally: vtkTetrahedralMeshPreprocessor (step I, cached), a visibility
+ * sort (step II, automatic choice), the Shirley-Tuchman projection with the
+ * exact per-pixel ray integral (III-VI) on all cores (vtkSMPTools).  The
+ * image is drawn into the viewport with one textured quad.
+ */
+
+#ifndef vtkCompositionNetworkVolumeMapper_h
+#define vtkCompositionNetworkVolumeMapper_h
+
+#include "tetflowRenderingModule.h"
+#include "vtkUnstructuredGridVolumeMapper.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+class vtkTetrahedralMeshPreprocessor;
+namespace tetflow
+{
+class VolumeRenderEngine;
+}
+
+class TETFLOWRENDERING_EXPORT vtkCompositionNetworkVolumeMapper
+  : public vtkUnstructuredGridVolumeMapper
+{
+public:
+  static vtkCompositionNetworkVolumeMapper* New();
+  vtkTypeMacro(vtkCompositionNetworkVolumeMapper, vtkUnstructuredGridVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /** Number of simulated renderer boards (default 1; only 1 so far). */
+  vtkSetClampMacro(NumberOfRenderers, int, 1, 1);
+  vtkGetMacro(NumberOfRenderers, int);
+  ///@}
+
+  ///@{
+  /** Visibility sort, as in vtkCompositionNetworkImageFilter (0 automatic,
+   *  1 circumsphere, 2 topological, 3 centroid). */
+  vtkSetClampMacro(SortMethod, int, 0, 3);
+  vtkGetMacro(SortMethod, int);
+  ///@}
+
+  ///@{
+  /** Statistics of the last frame. */
+  vtkIdType GetClassCount(int projectionClass);
+  vtkIdType GetNumberOfFragments();
+  double GetFrameTime();
+  const char* GetSortName();
+  ///@}
+
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
+  void ReleaseGraphicsResources(vtkWindow*) override;
+
+protected:
+  vtkCompositionNetworkVolumeMapper();
+  ~vtkCompositionNetworkVolumeMapper() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  int NumberOfRenderers = 1;
+  int SortMethod = 0;
+
+private:
+  std::unique_ptr<tetflow::VolumeRenderEngine> Engine;
+  vtkTetrahedralMeshPreprocessor* Preprocessor;
+  std::vector<float> Image, Depth;
+  std::string SortNameCache, ArrayKey;
+
+  vtkCompositionNetworkVolumeMapper(const vtkCompositionNetworkVolumeMapper&) = delete;
+  void operator=(const vtkCompositionNetworkVolumeMapper&) = delete;
+};
+
+#endif

@@ -1,0 +1,81 @@
+/**
+ * @class   vtkTetFlowVisibilitySort
+ * @brief   Common base of TetFlow's visibility sorts (step II of the paper's
+ *          Figures 1 and 6).
+ *
+ * A vtkVisibilitySort, so that VTK's own vtkProjectedTetrahedraMapper can
+ * use any TetFlow sort through SetVisibilitySort().  The input's tetrahedral
+ * cells are sorted for the camera (and the model transform) given by the
+ * usual vtkVisibilitySort API; cells that are not tetrahedra are not
+ * returned.  Subclasses implement ComputeOrder() on flat arrays; TetFlow's
+ * renderer calls that directly.
+ */
+
+#ifndef vtkTetFlowVisibilitySort_h
+#define vtkTetFlowVisibilitySort_h
+
+#include "tetflowRenderingModule.h"
+#include "vtkVisibilitySort.h"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+class vtkIdTypeArray;
+
+namespace tetflow
+{
+struct PreparedMesh;
+
+/** Where the viewer is, in the mesh's coordinates. */
+struct ViewPoint
+{
+  bool Parallel = false;
+  double Eye[3] = { 0, 0, 0 };        // perspective: the eye position
+  double Direction[3] = { 0, 0, -1 }; // parallel: the view direction
+};
+}
+
+class TETFLOWRENDERING_EXPORT vtkTetFlowVisibilitySort : public vtkVisibilitySort
+{
+public:
+  vtkTypeMacro(vtkTetFlowVisibilitySort, vtkVisibilitySort);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void InitTraversal() override;
+  vtkIdTypeArray* GetNextCells() override;
+
+  /** Number of cells that a cyclic visibility relation forced out of order
+   *  in the last sort (only the topological sort can report any). */
+  vtkGetMacro(NumberOfCycleBreaks, vtkIdType);
+
+  /**
+   * Front-to-back order of mesh.Tets for the view point (indices into the
+   * mesh's tetrahedra).  Thread-compatible: no state but the statistics.
+   */
+  virtual void ComputeOrder(const tetflow::PreparedMesh& mesh, const tetflow::ViewPoint& view,
+    std::vector<int32_t>& frontToBack) = 0;
+
+  /** The view point of a camera, in the coordinates of a model whose
+   *  model-to-world matrix is given (nullptr for identity). */
+  static tetflow::ViewPoint MakeViewPoint(vtkCamera* camera, vtkMatrix4x4* modelToWorld);
+
+protected:
+  vtkTetFlowVisibilitySort();
+  ~vtkTetFlowVisibilitySort() override;
+
+  vtkIdType NumberOfCycleBreaks = 0;
+
+private:
+  std::unique_ptr<tetflow::PreparedMesh> Mesh;
+  vtkMTimeType MeshTime = 0;
+  vtkDataSet* MeshInput = nullptr;
+  std::vector<int32_t> Order;
+  vtkIdType Position = 0;
+  vtkIdTypeArray* Cells;
+
+  vtkTetFlowVisibilitySort(const vtkTetFlowVisibilitySort&) = delete;
+  void operator=(const vtkTetFlowVisibilitySort&) = delete;
+};
+
+#endif

@@ -1,0 +1,142 @@
+#include "vtkTopologicalVisibilitySort.h"
+#include "tetflowPreparedMesh.h"
+#include "tetflowRadixSort.h"
+#include "vtkCircumsphereVisibilitySort.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkSMPTools.h"
+
+#include <functional>
+#include <queue>
+
+vtkStandardNewMacro(vtkTopologicalVisibilitySort);
+
+void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mesh,
+  const tetflow::ViewPoint& view, std::vector<int32_t>& frontToBack)
+{
+  const vtkIdType n = mesh.NumberOfTets;
+  const std::vector<int32_t>& nb = mesh.Neighbors();
+  vtkCircumsphereVisibilitySort::ComputeKeys(mesh, view, this->Keys);
+  this->Behind.assign(n, 0);
+  this->InDegree.assign(n, 0);
+
+  // Classify each face of each tetrahedron for this view: is the eye on the
+  // outer side of the face (the neighbour is in front) or the inner side
+  // (the neighbour is behind)?
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      const int32_t* v = &mesh.Tets[4 * t];
+      int32_t front = 0;
+      uint8_t behind = 0;
+      for (int k = 0; k < 4; ++k)
+      {
+        if (nb[4 * t + k] < 0)
+        {
+          continue;
+        }
+        const double* a = &mesh.Points[3 * v[(k + 1) % 4]];
+        const double* b = &mesh.Points[3 * v[(k + 2) % 4]];
+        const double* c = &mesh.Points[3 * v[(k + 3) % 4]];
+        const double* o = &mesh.Points[3 * v[k]];
+        const double ab[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+        const double ac[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+        double nrm[3] = { ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2],
+          ab[0] * ac[1] - ab[1] * ac[0] };
+        // Outward: away from the opposite vertex.
+        if (nrm[0] * (o[0] - a[0]) + nrm[1] * (o[1] - a[1]) + nrm[2] * (o[2] - a[2]) > 0.0)
+        {
+          nrm[0] = -nrm[0];
+          nrm[1] = -nrm[1];
+          nrm[2] = -nrm[2];
+        }
+        double side;
+        if (view.Parallel)
+        {
+          side = -(nrm[0] * view.Direction[0] + nrm[1] * view.Direction[1] +
+            nrm[2] * view.Direction[2]);
+        }
+        else
+        {
+          side = nrm[0] * (view.Eye[0] - a[0]) + nrm[1] * (view.Eye[1] - a[1]) +
+            nrm[2] * (view.Eye[2] - a[2]);
+        }
+        if (side > 0.0)
+        {
+          ++front;
+        }
+        else if (side < 0.0)
+        {
+          behind |= static_cast<uint8_t>(1u << k);
+        }
+      }
+      this->InDegree[t] = front;
+      this->Behind[t] = behind;
+    }
+  });
+
+  // Kahn's algorithm, ready cells taken by power distance.
+  using Entry = std::pair<float, int32_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> ready;
+  for (vtkIdType t = 0; t < n; ++t)
+  {
+    if (this->InDegree[t] == 0)
+    {
+      ready.emplace(this->Keys[t], static_cast<int32_t>(t));
+    }
+  }
+  std::vector<uint8_t> done(n, 0);
+  frontToBack.clear();
+  frontToBack.reserve(n);
+  this->NumberOfCycleBreaks = 0;
+  bool haveByKey = false;
+  size_t cursor = 0;
+  while (static_cast<vtkIdType>(frontToBack.size()) < n)
+  {
+    int32_t t = -1;
+    while (!ready.empty())
+    {
+      const int32_t c = ready.top().second;
+      ready.pop();
+      if (!done[c])
+      {
+        t = c;
+        break;
+      }
+    }
+    if (t < 0)
+    {
+      // A cycle: force the nearest remaining cell.
+      if (!haveByKey)
+      {
+        tetflow::RadixSortByKey(this->Keys, this->ByKey);
+        haveByKey = true;
+      }
+      while (done[this->ByKey[cursor]])
+      {
+        ++cursor;
+      }
+      t = this->ByKey[cursor];
+      ++this->NumberOfCycleBreaks;
+    }
+    done[t] = 1;
+    frontToBack.push_back(t);
+    const uint8_t behind = this->Behind[t];
+    for (int k = 0; k < 4; ++k)
+    {
+      if (behind & (1u << k))
+      {
+        const int32_t u = nb[4 * t + k];
+        if (--this->InDegree[u] == 0 && !done[u])
+        {
+          ready.emplace(this->Keys[u], u);
+        }
+      }
+    }
+  }
+}
+
+void vtkTopologicalVisibilitySort::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+}

@@ -1,0 +1,53 @@
+/**
+ * @class   vtkTopologicalVisibilitySort
+ * @brief   Exact visibility order over face adjacency (Williams' MPVO, with
+ *          the MPVONC treatment of non-convex meshes), for meshes that are
+ *          not Delaunay, such as the hexahedra-derived NASA grids.
+ *
+ * Every interior face shared by tetrahedra A and B gives one relation for the
+ * view: if the eye lies on B's side of the face plane, B is in front of A.
+ * The relations form a directed graph; a topological order of it is a
+ * correct visibility order for every ray that stays inside the mesh, for
+ * any mesh, Delaunay or not, convex or not.  Cells that are not related by
+ * the graph (across empty space in a non-convex or disconnected mesh) are
+ * taken in order of the power distance of their circumscribing spheres,
+ * which is the choice among the ready cells (a priority queue), so that
+ * the order degrades gracefully where adjacency says nothing.
+ *
+ * Cycles (possible in non-Delaunay meshes for some views) are detected:
+ * when no cell is ready but cells remain, the remaining cell nearest by
+ * power distance is forced out, and NumberOfCycleBreaks counts how often.
+ * O(n log n) per frame.
+ */
+
+#ifndef vtkTopologicalVisibilitySort_h
+#define vtkTopologicalVisibilitySort_h
+
+#include "tetflowRenderingModule.h"
+#include "vtkTetFlowVisibilitySort.h"
+
+class TETFLOWRENDERING_EXPORT vtkTopologicalVisibilitySort : public vtkTetFlowVisibilitySort
+{
+public:
+  static vtkTopologicalVisibilitySort* New();
+  vtkTypeMacro(vtkTopologicalVisibilitySort, vtkTetFlowVisibilitySort);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void ComputeOrder(const tetflow::PreparedMesh& mesh, const tetflow::ViewPoint& view,
+    std::vector<int32_t>& frontToBack) override;
+
+protected:
+  vtkTopologicalVisibilitySort() = default;
+  ~vtkTopologicalVisibilitySort() override = default;
+
+private:
+  std::vector<float> Keys;
+  std::vector<uint8_t> Behind;   // 4 bits per tet: neighbour k is behind
+  std::vector<int32_t> InDegree;
+  std::vector<int32_t> ByKey;
+
+  vtkTopologicalVisibilitySort(const vtkTopologicalVisibilitySort&) = delete;
+  void operator=(const vtkTopologicalVisibilitySort&) = delete;
+};
+
+#endif

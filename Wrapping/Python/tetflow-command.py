@@ -1,0 +1,4 @@
+#!/usr/bin/python3
+import sys
+from tetflow.cli import main
+sys.exit(main())
