@@ -1,0 +1,311 @@
+"""The tetflow command: render, bench.
+
+Errors are one line on stderr, 'tetflow: error: ...', with exit status 2.
+"""
+
+import argparse
+import json
+import math
+import os
+import sys
+import time
+
+from .io import TetFlowError, atomic_output, read_dataset, run
+
+MAX_SIDE = 16384
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):
+        raise TetFlowError(message)
+
+
+class Progress:
+    """A progress bar on stderr when it is a terminal; silent otherwise."""
+
+    def __init__(self, enabled):
+        self.enabled = enabled
+        self.label = ""
+
+    def watch(self, algorithm, label):
+        if not self.enabled:
+            return
+        from vtkmodules.vtkCommonCore import vtkCommand
+
+        def show(obj, event):
+            p = obj.GetProgress()
+            bar = "#" * int(p * 30)
+            sys.stderr.write("\r%-12s [%-30s] %3d%%" % (label, bar, int(p * 100)))
+            if p >= 1.0:
+                sys.stderr.write("\n")
+            sys.stderr.flush()
+        algorithm.AddObserver(vtkCommand.ProgressEvent, show)
+
+
+def parse_size(text):
+    try:
+        w, h = text.lower().split("x")
+        w, h = int(w), int(h)
+    except ValueError:
+        raise TetFlowError("--size takes WxH with positive integers, not '%s'" % text)
+    if w <= 0 or h <= 0:
+        raise TetFlowError("--size must be positive, not %s" % text)
+    if w > MAX_SIDE or h > MAX_SIDE:
+        raise TetFlowError("--size %s is too large (at most %dx%d)" % (text, MAX_SIDE, MAX_SIDE))
+    # About 48 bytes a pixel while rendering: refuse what would not fit.
+    need = w * h * 48
+    try:
+        avail = os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (ValueError, OSError):
+        avail = None
+    if avail and need > 0.8 * avail:
+        raise TetFlowError("--size %s needs about %.1f GB, more than this machine has free" % (text, need / 1e9))
+    return w, h
+
+
+def finite(name):
+    def conv(text):
+        try:
+            v = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError("%s takes a number, not '%s'" % (name, text))
+        if not math.isfinite(v):
+            raise argparse.ArgumentTypeError("%s must be finite" % name)
+        return v
+    return conv
+
+
+def load_input(args, progress):
+    if args.input == "demo":
+        from .demo import make_demo
+        return make_demo(args.demo_scale)
+    return read_dataset(args.input, q=args.q, progress=progress)
+
+
+def select_array(data, name):
+    """(association, name) of the array to render; by name, or the first one."""
+    from vtkmodules.vtkCommonDataModel import vtkDataObject
+    pd, cd = data.GetPointData(), data.GetCellData()
+    if name:
+        if pd.GetArray(name):
+            return vtkDataObject.FIELD_ASSOCIATION_POINTS, name
+        if cd.GetArray(name):
+            return vtkDataObject.FIELD_ASSOCIATION_CELLS, name
+        names = [pd.GetArrayName(i) for i in range(pd.GetNumberOfArrays())] + \
+                [cd.GetArrayName(i) for i in range(cd.GetNumberOfArrays())]
+        raise TetFlowError("no point or cell array named '%s' (arrays: %s)"
+                           % (name, ", ".join(n for n in names if n) or "none"))
+    for attrs, assoc in ((pd, vtkDataObject.FIELD_ASSOCIATION_POINTS), (cd, vtkDataObject.FIELD_ASSOCIATION_CELLS)):
+        if attrs.GetScalars() and attrs.GetScalars().GetName():
+            return assoc, attrs.GetScalars().GetName()
+        for i in range(attrs.GetNumberOfArrays()):
+            if attrs.GetArray(i) is not None and attrs.GetArrayName(i):
+                return assoc, attrs.GetArrayName(i)
+    raise TetFlowError("the input has no point or cell array to render")
+
+
+def prepare(args, progress):
+    """Reads, preprocesses and sets up the image filter for args."""
+    import tetflow
+    from .scene import make_camera, make_property
+    data = load_input(args, progress)
+    assoc, name = select_array(data, args.array)
+    pre = tetflow.vtkTetrahedralMeshPreprocessor()
+    pre.SetInputData(data)
+    pre.SetInputArrayToProcess(0, 0, 0, assoc, name)
+    progress.watch(pre, "preparing")
+    run(pre, "preprocessing")
+    tets = pre.GetOutput()
+    if tets.GetNumberOfCells() == 0:
+        raise TetFlowError("nothing to render: %d cells, %d degenerate and %d with NaN scalars"
+                           % (pre.GetNumberOfInputCells(), pre.GetNumberOfDegenerateTetrahedra(),
+                              pre.GetNumberOfNaNTetrahedra()))
+    arr = tets.GetCellData().GetScalars() if pre.GetCellScalars() else tets.GetPointData().GetScalars()
+    rng = arr.GetRange()
+    b = tets.GetBounds()
+    diag = math.sqrt((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) or 1.0
+    unit = args.unit_distance if args.unit_distance else diag / 10.0
+    prop = make_property(rng, args.colormap, args.opacity, unit)
+    w, h = args.size
+    cam = make_camera(b, w, h, args.azimuth, args.elevation, args.zoom, args.parallel)
+    f = tetflow.vtkCompositionNetworkImageFilter()
+    f.SetInputData(tets)
+    f.SetInputArrayToProcess(0, 0, 0, assoc if not pre.GetCellScalars() else 1, "Scalars")
+    f.SetCamera(cam)
+    f.SetVolumeProperty(prop)
+    f.SetSize(w, h)
+    f.SetSortMethod({"auto": 0, "circumsphere": 1, "topological": 2, "centroid": 3}[args.sort])
+    return data, pre, tets, f, prop, cam
+
+
+def statistics(f, pre, seconds):
+    classes = [f.GetClassCount(i) for i in range(5)]
+    drawn = max(1, sum(classes[1:]))
+    n = max(1, f.GetNumberOfRenderedTetrahedra())
+    return {
+        "tetrahedra": f.GetNumberOfTetrahedra(),
+        "rendered_tetrahedra": f.GetNumberOfRenderedTetrahedra(),
+        "input_cells": pre.GetNumberOfInputCells(),
+        "degenerate_tetrahedra": pre.GetNumberOfDegenerateTetrahedra(),
+        "reoriented_tetrahedra": pre.GetNumberOfReorientedTetrahedra(),
+        "nan_tetrahedra": pre.GetNumberOfNaNTetrahedra(),
+        "class_counts": {"near_clipped": classes[0], "1": classes[1], "2": classes[2], "3": classes[3], "4": classes[4]},
+        "class_percent": {str(c): round(100.0 * classes[c] / drawn, 2) for c in range(1, 5)},
+        "triangles": f.GetNumberOfTriangles(),
+        "triangles_per_tet": f.GetNumberOfTriangles() / drawn,
+        "fragments": f.GetNumberOfFragments(),
+        "fragments_per_tet": f.GetNumberOfFragments() / n,
+        "sort": f.GetSortName(),
+        "sort_reason": f.GetSortReason(),
+        "cycle_breaks": f.GetNumberOfCycleBreaks(),
+        "seconds": {"frame": f.GetFrameTime(), "sort": f.GetSortTime(), "project": f.GetProjectionTime(),
+                    "bin": f.GetBinningTime(), "raster": f.GetRasterTime(), "total_command": seconds},
+        "tets_per_second": f.GetNumberOfRenderedTetrahedra() / max(1e-9, f.GetFrameTime()),
+    }
+
+
+def write_png(path, rgb):
+    from vtkmodules.util import numpy_support
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    from vtkmodules.vtkIOImage import vtkPNGWriter
+    h, w, _ = rgb.shape
+    img = vtkImageData()
+    img.SetDimensions(w, h, 1)
+    arr = numpy_support.numpy_to_vtk(rgb.reshape(-1, 3), deep=1)
+    img.GetPointData().SetScalars(arr)
+    tmp = atomic_output(path)
+    try:
+        writer = vtkPNGWriter()
+        writer.SetFileName(tmp)
+        writer.SetInputData(img)
+        from .io import _ErrorCatcher
+        catcher = _ErrorCatcher(writer)
+        writer.Write()  # Update() would not encode the PNG
+        catcher.check(path)
+        if os.path.getsize(tmp) == 0:
+            raise TetFlowError("%s: could not be written" % path)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def write_json(path, data):
+    tmp = atomic_output(path)
+    try:
+        with open(tmp, "w") as f:
+            json.dump(data, f, indent=2, sort_keys=True)
+            f.write("\n")
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def cmd_render(args):
+    import numpy as np
+    from vtkmodules.util import numpy_support
+    from .scene import composite_over
+    if args.renderers < 1 or args.renderers > 1024:
+        raise TetFlowError("--renderers must be between 1 and 1024, not %d" % args.renderers)
+    if args.renderers != 1:
+        raise TetFlowError("--renderers %d: only one renderer board is implemented so far" % args.renderers)
+    if args.layers:
+        raise TetFlowError("--layers: OpenEXR layer output is not implemented yet")
+    if args.mpi:
+        raise TetFlowError("--mpi: distributed rendering is not implemented yet")
+    for out in [args.output] + ([args.report] if args.report else []):
+        d = os.path.dirname(os.path.abspath(out))
+        if not os.path.isdir(d):
+            raise TetFlowError("%s: the directory does not exist" % out)
+    start = time.time()
+    progress = Progress(sys.stderr.isatty())
+    data, pre, tets, f, prop, cam = prepare(args, progress)
+    progress.watch(f, "rendering")
+    run(f, "rendering")
+    w, h = args.size
+    rgba = numpy_support.vtk_to_numpy(f.GetOutput().GetPointData().GetScalars()).reshape(h, w, 4)
+    rgb = composite_over(rgba, args.background)
+    write_png(args.output, np.ascontiguousarray(rgb))
+    if args.report:
+        write_json(args.report, statistics(f, pre, time.time() - start))
+    return 0
+
+
+def parse_background(text):
+    try:
+        vals = [float(v) for v in text.split(",")]
+    except ValueError:
+        vals = []
+    if len(vals) != 3 or not all(0 <= v <= 1 for v in vals):
+        raise argparse.ArgumentTypeError("--background takes R,G,B in [0, 1], not '%s'" % text)
+    return vals
+
+
+def add_view_options(p):
+    p.add_argument("input", help="a data file, or 'demo' for the embedded scene")
+    p.add_argument("--q", help="PLOT3D solution file (with a PLOT3D grid file as input)")
+    p.add_argument("--array", help="point or cell array to render (vectors: magnitude)")
+    p.add_argument("--size", type=str, default="512x512", help="image size WxH (default 512x512)")
+    p.add_argument("--azimuth", type=finite("--azimuth"), default=30.0)
+    p.add_argument("--elevation", type=finite("--elevation"), default=20.0)
+    p.add_argument("--zoom", type=finite("--zoom"), default=1.0)
+    p.add_argument("--parallel", action="store_true", help="parallel projection")
+    p.add_argument("--colormap", help="ParaView preset name or colour-map JSON file")
+    p.add_argument("--opacity", help="opacity scale, or value:opacity points 'v:o,v:o,...'")
+    p.add_argument("--unit-distance", type=finite("--unit-distance"), default=None,
+                   help="ScalarOpacityUnitDistance (default: a tenth of the diagonal)")
+    p.add_argument("--sort", choices=["auto", "circumsphere", "topological", "centroid"], default="auto")
+    p.add_argument("--demo-scale", type=finite("--demo-scale"), default=1.0,
+                   help="resolution factor of the demo scene (cells grow as its cube)")
+
+
+def build_parser():
+    parser = _Parser(prog="tetflow", description="Projected-tetrahedra volume rendering on composition networks.")
+    sub = parser.add_subparsers(dest="command")
+    r = sub.add_parser("render", help="render a dataset to PNG")
+    add_view_options(r)
+    r.add_argument("-o", "--output", required=True, help="output PNG")
+    r.add_argument("--renderers", type=int, default=1)
+    r.add_argument("--layers", help="multi-part OpenEXR of the board layers")
+    r.add_argument("--report", help="JSON statistics")
+    r.add_argument("--mpi", action="store_true")
+    r.add_argument("--background", type=parse_background, default=[0.0, 0.0, 0.0])
+    b = sub.add_parser("bench", help="time TetFlow against VTK's mappers in one process")
+    b.add_argument("inputs", nargs="*", help="datasets (default: the shared benchmark set)")
+    b.add_argument("--size", default="512x512")
+    b.add_argument("--frames", type=int, default=3)
+    b.add_argument("--mappers", default="tetflow,raycast,projected,zsweep")
+    b.add_argument("--json", help="write the results as JSON")
+    for p in sub.choices.values():
+        p.error = parser.error
+    return parser
+
+
+def main(argv=None):
+    from vtkmodules.vtkCommonCore import vtkObject
+    vtkObject.GlobalWarningDisplayOff()
+    try:
+        parser = build_parser()
+        args = parser.parse_args(argv)
+        if args.command is None:
+            raise TetFlowError("a command is required: render or bench (see tetflow --help)")
+        args.size = parse_size(args.size)
+        if args.command == "render":
+            return cmd_render(args)
+        if args.command == "bench":
+            from .bench import cmd_bench
+            return cmd_bench(args)
+        raise TetFlowError("unknown command %s" % args.command)
+    except TetFlowError as e:
+        sys.stderr.write("tetflow: error: %s\n" % str(e).replace("\n", " "))
+        return 2
+    except KeyboardInterrupt:
+        sys.stderr.write("tetflow: error: interrupted\n")
+        return 2
+    except MemoryError:
+        sys.stderr.write("tetflow: error: out of memory\n")
+        return 2
+    except Exception as e:  # never a traceback
+        sys.stderr.write("tetflow: error: internal error: %s: %s\n" % (type(e).__name__, str(e).replace("\n", " ")))
+        return 2

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# TetFlow set-up and entry points, idempotent:
+#   ./build.sh demo   install what is missing, build, install, render the demo scene to demo.png
+#   ./build.sh test   install what is missing, build, install, run every test (ctest, in Xvfb)
+#   ./build.sh build  install what is missing, build and install only
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+build="${TETFLOW_BUILD_DIR:-$here/build}"
+prefix="${TETFLOW_PREFIX:-/usr/local}"
+packages=(cmake ninja-build g++ pkg-config libvtk9-dev python3-vtk9 python3-numpy
+  libcgal-dev libtet1.5-dev tetgen libopenexr-dev openexr xvfb xauth)
+
+as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
+
+install_packages() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if [ "${#missing[@]}" -gt 0 ]; then
+    echo "build.sh: installing ${missing[*]}"
+    as_root apt-get update -qq
+    as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  fi
+}
+
+build_and_install() {
+  if [ ! -f "$build/build.ninja" ]; then
+    cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX="$prefix" \
+      -DTETFLOW_DATA_DIR="${TETFLOW_DATA:-$here/../shared/data}"
+  fi
+  cmake --build "$build" -j "$(nproc)"
+  as_root cmake --install "$build" > /dev/null
+  as_root ldconfig
+}
+
+cmd="${1:-demo}"
+case "$cmd" in
+  build) install_packages; build_and_install ;;
+  demo) install_packages; build_and_install; tetflow render demo -o "${2:-demo.png}"; echo "wrote ${2:-demo.png}" ;;
+  test)
+    install_packages; build_and_install
+    cd "$build"
+    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest --output-on-failure -j 2 --timeout 1200 ;;
+  *) echo "usage: ./build.sh demo|test|build" >&2; exit 2 ;;
+esac
