@@ -1,1 +1,22 @@
+# Tests run against the build tree: the wrapped modules and the pure-Python
+# package are both under ${tetflow_python_destination} there.
+set(TETFLOW_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "The shared datasets")
+set(tetflow_test_env
+  "PYTHONPATH=${CMAKE_BINARY_DIR}/${tetflow_python_destination}:${CMAKE_CURRENT_SOURCE_DIR}/Python"
+  "LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
+  "TETFLOW_DATA=${TETFLOW_DATA_DIR}"
+  "TETFLOW_BASELINE=${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline"
+  "TETFLOW_COMMAND=${CMAKE_SOURCE_DIR}/Wrapping/Python/tetflow-command.py")
 
+function (tetflow_python_test name script)
+  add_test(NAME ${name} COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/Python/${script}" ${ARGN})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${tetflow_test_env}" TIMEOUT 900)
+endfunction ()
+
+tetflow_python_test(Python.Readers TestReaders.py)
+tetflow_python_test(Python.AnalyticTetrahedron TestAnalyticTetrahedron.py)
+tetflow_python_test(Python.CommandLine TestCommandLine.py)
+tetflow_python_test(Python.VisibilitySorts TestVisibilitySorts.py)
+tetflow_python_test(Python.AccuracySPX TestAccuracyVsRayCaster.py spx)
+tetflow_python_test(Python.AccuracyBluntFin TestAccuracyVsRayCaster.py bluntfin)
+tetflow_python_test(Python.MapperBaseline TestMapperBaseline.py)
