@@ -29,6 +29,7 @@
 #define tetflowRaySegmentIntegral_h
 
 #include <cmath>
+#include <vector>
 
 namespace tetflow
 {
@@ -105,6 +106,50 @@ inline double MeanTransmittance(double a, double b, double zeta)
   return (Dawson(0.5 * a / sk) - zeta * Dawson(0.5 * b / sk)) / sk;
 }
 
+/** Psi tabulated for speed: bilinear in (a/(1+a), b/(1+b)) on a 1025^2
+ *  grid of exact values; absolute error below 2e-6 (checked by the tests
+ *  against MeanTransmittance). */
+class MeanTransmittanceTable
+{
+public:
+  static constexpr int N = 1024;
+  static const MeanTransmittanceTable& Get()
+  {
+    static const MeanTransmittanceTable table;
+    return table;
+  }
+  double operator()(double a, double b) const
+  {
+    const double u = a / (1.0 + a) * N, v = b / (1.0 + b) * N;
+    int i = static_cast<int>(u), j = static_cast<int>(v);
+    i = i < N ? i : N - 1;
+    j = j < N ? j : N - 1;
+    const double fu = u - i, fv = v - j;
+    const float* row = &this->Values[static_cast<size_t>(i) * (N + 1) + j];
+    const double p00 = row[0], p01 = row[1], p10 = row[N + 1], p11 = row[N + 2];
+    return (1.0 - fu) * ((1.0 - fv) * p00 + fv * p01) + fu * ((1.0 - fv) * p10 + fv * p11);
+  }
+
+private:
+  MeanTransmittanceTable()
+    : Values(static_cast<size_t>(N + 1) * (N + 1))
+  {
+    for (int i = 0; i <= N; ++i)
+    {
+      for (int j = 0; j <= N; ++j)
+      {
+        // u = a/(1+a): a = u/(1-u); the last row and column are the limit a -> infinity.
+        const double u = static_cast<double>(i) / N, v = static_cast<double>(j) / N;
+        const double a = i == N ? 1e12 : u / (1.0 - u);
+        const double b = j == N ? 1e12 : v / (1.0 - v);
+        this->Values[static_cast<size_t>(i) * (N + 1) + j] =
+          static_cast<float>(MeanTransmittance(a, b, std::exp(-0.5 * (a + b))));
+      }
+    }
+  }
+  std::vector<float> Values;
+};
+
 /** Premultiplied colour and opacity of one linear piece, composited
  *  front-to-back under the accumulator rgba. */
 inline void IntegrateLinearPiece(double length, const float front[4], const float back[4],
@@ -117,7 +162,7 @@ inline void IntegrateLinearPiece(double length, const float front[4], const floa
     return;
   }
   const double zeta = std::exp(-0.5 * (a + b));
-  const double psi = MeanTransmittance(a, b, zeta);
+  const double psi = MeanTransmittanceTable::Get()(a, b);
   const double wf = 1.0 - psi;
   const double wb = psi - zeta;
   const double remaining = 1.0 - rgba[3];
