@@ -1,5 +1,12 @@
 set(classes
+  vtkOFFTetrahedraReader
+  vtkTetGenMeshReader
   vtkTetrahedralMeshPreprocessor)
 
+# Internal helpers (not wrapped, not installed).
+set(private_headers
+  tetflowTextParser.h)
+
 vtk_module_add_module(TetFlow::Filters
-  CLASSES ${classes})
+  CLASSES ${classes}
+  PRIVATE_HEADERS ${private_headers})

@@ -19,15 +19,18 @@ import tempfile
 import time
 
 import tetflow
-from vtkmodules.vtkCommonCore import vtkCommand, vtkOutputWindow, vtkStringOutputWindow
+from vtkmodules.vtkCommonCore import vtkCommand, vtkLogger, vtkOutputWindow, vtkStringOutputWindow
 from vtkmodules.vtkCommonDataModel import VTK_TETRA
+from vtkmodules.util.vtkConstants import VTK_STRING
 
 DATA = os.environ.get("TETFLOW_DATA") or os.path.join(
     os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "shared", "data")
 
-# Keep VTK's own messages (e.g. the executive's "returned failure") off the console.
+# Keep VTK's own messages (e.g. the executive's "returned failure") off the console:
+# the readers' errors are caught by observers.
 _output_window = vtkStringOutputWindow()
 vtkOutputWindow.SetInstance(_output_window)
+vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
 
 
 def f32(x):
@@ -36,7 +39,7 @@ def f32(x):
 
 
 def write(path, text, mode="w"):
-    with open(path, mode, newline="") as f:
+    with open(path, mode, **({} if "b" in mode else {"newline": ""})) as f:
         f.write(text)
     return path
 
@@ -55,7 +58,7 @@ class Read:
         def on_warning(obj, event, message):
             self.warnings.append(message)
 
-        on_error.CallDataType = on_warning.CallDataType = 13  # VTK_STRING
+        on_error.CallDataType = on_warning.CallDataType = VTK_STRING
         self.reader.AddObserver(vtkCommand.ErrorEvent, on_error)
         self.reader.AddObserver(vtkCommand.WarningEvent, on_warning)
         if file_name is not None:
@@ -228,8 +231,15 @@ def test_off_errors(tmp):
     case("empty.off", "", "empty")
     case("comments.off", "# nothing\n\n   \n# here\n", "empty")
     case("header-only.off", "6\n", "end of file", "line 2")
-    case("truncated-vertices.off", lines(drop_from=5), "end of file", "after 3 of 6 vertices")
-    case("truncated-tets.off", lines(drop_from=10), "end of file", "after 2 of 4 tetrahedra")
+    # A file much shorter than its header says fails before anything is allocated...
+    case("truncated-short.off", lines(drop_from=5), "line 2", "6 vertices and 4 tetrahedra",
+         "can hold")
+    # ... one that is long enough (here through a long comment) at its end.
+    pad = "#" + "-" * 200 + "\n"
+    case("truncated-vertices.off", lines(drop_from=5) + pad, "line 7", "end of file",
+         "after 3 of 6 vertices")
+    case("truncated-tets.off", lines(drop_from=10) + pad, "line 12", "end of file",
+         "after 2 of 4 tetrahedra")
     case("truncated-line.off", lines(drop_from=10) + "1 2", "line 11", "tetrahedron 2")
     case("garbage.off", "hello world\nthis is not a mesh\n", "line 1")
     case("garbage-header.off", "6\nfour\n", "line 2", "'four'")
@@ -352,9 +362,11 @@ def test_tetgen_errors(tmp):
             lines[index] = text
         return edit
 
-    def truncate(n):
+    def truncate(n, pad=False):
         def edit(lines):
             del lines[n:]
+            if pad:  # long enough to pass the size check, so that the end of file is met
+                lines.append("#" + "-" * 200)
         return edit
 
     expect_error(TG, None, "FileName")
@@ -378,8 +390,10 @@ def test_tetgen_errors(tmp):
          ele_lines=set_line(0, "1000000000000000 4 1"))
     case(["line 1", "-4"], ".ele", ele_lines=set_line(0, "-4 4 1"))
     case(["line 1", "nodes per tetrahedron 8"], ".ele", ele_lines=set_line(0, "4 8 1"))
-    case(["line 5", "end of file", "after 4 of 6 points"], node_lines=truncate(5))
-    case(["line 4", "end of file", "after 3 of 4 tetrahedra"], ".ele", ele_lines=truncate(4))
+    case(["line 7", "end of file", "after 4 of 6 points"], node_lines=truncate(5, True))
+    case(["line 6", "end of file", "after 3 of 4 tetrahedra"], ".ele", ele_lines=truncate(4, True))
+    case(["line 1", "6 points", "can hold"], node_lines=truncate(2))
+    case(["line 1", "4 tetrahedra", "can hold"], ".ele", ele_lines=truncate(2))
     case(["line 3", "non-finite coordinate at vertex 2"],
          node_lines=set_line(2, "2 0.0 inf 0.0 1 2 0"))
     case(["line 2", "non-finite coordinate at vertex 0"], first=0,
