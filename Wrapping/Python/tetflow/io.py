@@ -48,6 +48,18 @@ def _merge_blocks(data, what):
     if isinstance(data, vtkDataSet):
         return data
     if isinstance(data, vtkCompositeDataSet):
+        blocks = []
+        it = data.NewIterator()
+        it.InitTraversal()
+        while not it.IsDoneWithTraversal():
+            block = it.GetCurrentDataObject()
+            if isinstance(block, vtkDataSet) and block.GetNumberOfCells() > 0:
+                blocks.append(block)
+            it.GoToNextItem()
+        if len(blocks) == 1:
+            # Keep a single structured block structured: it then splits into
+            # the classic alternating five tetrahedra per hexahedron.
+            return blocks[0]
         append = vtkAppendFilter()
         it = data.NewIterator()
         it.InitTraversal()

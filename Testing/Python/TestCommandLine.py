@@ -1,0 +1,79 @@
+"""The tetflow command on good and bad input: bad input gives one line
+'tetflow: error: ...' on stderr, exit status 2, no traceback, and no output
+file; good input writes a PNG and a JSON report."""
+
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+from tetflow_testing import DATA, check
+
+COMMAND = os.environ.get("TETFLOW_COMMAND")
+
+
+def tetflow(*args):
+    p = subprocess.run([sys.executable, COMMAND] + list(args), capture_output=True, text=True, timeout=600)
+    return p.returncode, p.stdout, p.stderr
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    out = os.path.join(tmp, "out.png")
+    report = os.path.join(tmp, "report.json")
+
+    def bad(label, *args, produce=None):
+        rc, so, se = tetflow(*args)
+        lines = [l for l in se.splitlines() if l.strip()]
+        ok = rc == 2 and len(lines) == 1 and lines[0].startswith("tetflow: error: ") and "Traceback" not in se
+        check(ok, "%s -> exit 2 and one error line (got %d: %r)" % (label, rc, se.strip()[:200]))
+        check(not os.path.exists(out), "%s -> no output file" % label)
+        leftovers = [f for f in os.listdir(tmp) if f.startswith(".tetflow-")]
+        check(not leftovers, "%s -> no temporary files left" % label)
+
+    def write(name, text, mode="w"):
+        path = os.path.join(tmp, name)
+        with open(path, mode) as f:
+            f.write(text)
+        return path
+
+    bad("missing file", "render", os.path.join(tmp, "nope.vtu"), "-o", out)
+    bad("empty file", "render", write("empty.off", ""), "-o", out)
+    bad("garbage .off", "render", write("garbage.off", "hello world\nthis is not a mesh\n"), "-o", out)
+    bad("truncated .off", "render", write("trunc.off", "4\n1\n0 0 0 1\n1 0 0 1\n"), "-o", out)
+    bad("index out of range", "render", write("range.off", "4\n1\n0 0 0 1\n1 0 0 1\n0 1 0 1\n0 0 1 1\n0 1 2 9\n"), "-o", out)
+    bad("garbage .vtu", "render", write("garbage.vtu", "<VTKFile nonsense"), "-o", out)
+    bad("garbage .vtk", "render", write("garbage.vtk", "# vtk DataFile Version 3.0\nbad\nASCII\nDATASET NOPE\n"), "-o", out)
+    bad("binary garbage .vtu", "render", write("bin.vtu", bytes(range(256)) * 64, "wb"), "-o", out)
+    bad("unknown extension", "render", write("mesh.xyzw", "1 2 3"), "-o", out)
+    bad("unknown array", "render", "demo", "-o", out, "--array", "NoSuchArray")
+    bad("zero size", "render", "demo", "-o", out, "--size", "0x0")
+    bad("negative size", "render", "demo", "-o", out, "--size", "-5x10")
+    bad("malformed size", "render", "demo", "-o", out, "--size", "big")
+    bad("absurd size", "render", "demo", "-o", out, "--size", "1000000x1000000")
+    bad("zero renderers", "render", "demo", "-o", out, "--renderers", "0")
+    bad("negative zoom", "render", "demo", "-o", out, "--zoom", "-1")
+    bad("NaN azimuth", "render", "demo", "-o", out, "--azimuth", "nan")
+    bad("bad opacity", "render", "demo", "-o", out, "--opacity", "a:b")
+    bad("unknown colour map", "render", "demo", "-o", out, "--colormap", "NoSuchMap")
+    bad("bad colour map file", "render", "demo", "-o", out, "--colormap", write("map.json", "{\"RGBPoints\": [1, 2]}"))
+    bad("output in a missing directory", "render", "demo", "-o", os.path.join(tmp, "no", "dir.png"))
+    bad("PLOT3D without --q", "render", os.path.join(DATA, "plot3d", "bluntfinxyz.bin"), "-o", out)
+    bad("no command")
+
+    # A mesh with a NaN scalar: the tetrahedra touching it are dropped (transparent).
+    nan_mesh = write("nan.off", "5\n2\n0 0 0 1\n1 0 0 1\n0 1 0 1\n0 0 1 nan\n1 1 1 1\n0 1 2 3\n1 2 4 0\n")
+    rc, so, se = tetflow("render", nan_mesh, "-o", out, "--report", report, "--size", "64x64")
+    check(rc == 0, "NaN scalars render (%s)" % se.strip())
+    check(json.load(open(report))["nan_tetrahedra"] == 1, "the NaN tetrahedron is counted")
+    os.unlink(out)
+
+    rc, so, se = tetflow("render", os.path.join(DATA, "spx", "spx.off"), "-o", out, "--report", report,
+                         "--size", "320x240", "--colormap", "Viridis (matplotlib)", "--opacity", "0.2:0,1:1")
+    check(rc == 0 and os.path.getsize(out) > 1000, "SPX renders to PNG (%s)" % se.strip())
+    with open(out, "rb") as f:
+        check(f.read(8) == b"\x89PNG\r\n\x1a\n", "the output is a PNG")
+    stats = json.load(open(report))
+    check(stats["tetrahedra"] == 12936, "report: 12,936 tetrahedra")
+    check(abs(sum(stats["class_percent"].values()) - 100.0) < 0.1, "report: class percentages add up")
+    check(stats["fragments"] > 0 and stats["triangles_per_tet"] >= 3.0, "report: fragments and triangles per tet")

@@ -1,0 +1,124 @@
+"""vtkCompositionNetworkVolumeMapper as a drop-in vtkVolume mapper, VTK-style
+baseline test: SPX with an opaque sphere inside it (rays stop at the depth
+buffer, the volume is blended over the sphere).  The image is checked
+against VTK's ray caster in the same scene (it honours the depth buffer
+too) and against the committed baseline."""
+
+import os
+import sys
+
+import numpy as np
+import vtk
+from vtkmodules.util import numpy_support as ns
+
+import tetflow
+from tetflow_testing import check, dataset, diagonal, grab, property_for, tetrahedralize, view_camera, window
+
+BASELINE = os.path.join(os.environ.get("TETFLOW_BASELINE", ""), "MapperSPXSphere.png")
+W = H = 400
+
+grid, array = dataset("spx")
+tets = tetrahedralize(grid, array)
+prop = property_for(tets.GetPointData().GetScalars().GetRange(), diagonal(tets) / 8.0)
+b = tets.GetBounds()
+cam = view_camera(tets, 30, 20)
+
+
+def scene(mapper, camera):
+    vol = vtk.vtkVolume()
+    vol.SetMapper(mapper)
+    vol.SetProperty(prop)
+    sphere = vtk.vtkSphereSource()
+    sphere.SetCenter((b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2)
+    sphere.SetRadius(0.15 * diagonal(tets))
+    sphere.SetThetaResolution(48)
+    sphere.SetPhiResolution(48)
+    sm = vtk.vtkPolyDataMapper()
+    sm.SetInputConnection(sphere.GetOutputPort())
+    actor = vtk.vtkActor()
+    actor.SetMapper(sm)
+    actor.GetProperty().SetColor(0.9, 0.9, 0.9)
+    ren = vtk.vtkRenderer()
+    ren.AddActor(actor)
+    ren.AddVolume(vol)
+    ren.SetBackground(0, 0, 0)
+    ren.SetActiveCamera(camera)
+    win = window(W, H)
+    win.AddRenderer(ren)
+    ren.ResetCameraClippingRange()
+    win.Render()
+    img = grab(win)
+    win.Finalize()
+    return img
+
+
+mapper = tetflow.vtkCompositionNetworkVolumeMapper()
+mapper.SetInputData(grid)   # any cells, scalars chosen like VTK's mappers
+mapper.SetScalarModeToUsePointFieldData()
+mapper.SelectScalarArray(array)
+ours = scene(mapper, cam)
+check(mapper.GetNumberOfFragments() > 0, "the mapper rendered %d fragments" % mapper.GetNumberOfFragments())
+
+rc = vtk.vtkUnstructuredGridVolumeRayCastMapper()
+rc.SetInputData(tets)
+rc.SetRayIntegrator(vtk.vtkUnstructuredGridLinearRayIntegrator())
+rc.AutoAdjustSampleDistancesOff()
+rc.SetImageSampleDistance(1.0)
+theirs = scene(rc, cam)
+
+# Where the sphere is, the rays of both mappers stop at the same depth.  The
+# ray caster casts through pixel corners (half a pixel off), so compare away
+# from the sphere's silhouette; OpenGL rounds where it truncates.
+sphere = theirs.min(axis=2) > 100
+inner = sphere.copy()
+for axis in (0, 1):
+    for shift in (-3, -2, -1, 1, 2, 3):
+        inner &= np.roll(sphere, shift, axis=axis)
+diff = np.abs(ours.astype(int) - theirs.astype(int)).max(axis=2)[inner]
+print("over the sphere: %d pixels, max %d levels, mean %.2f, p99 %.1f, p90 %.1f" % (inner.sum(), diff.max(), diff.mean(), np.percentile(diff, 99), np.percentile(diff, 90)))
+check(inner.sum() > 1000, "the opaque sphere is visible (%d pixels)" % inner.sum())
+# The residual is the half-pixel offset of the ray caster's rays over the
+# volume's detail (it cannot be compensated here without moving the sphere);
+# a depth-handling error would show as tens of levels over whole regions.
+check(diff.mean() <= 1.0, "volume over the opaque sphere = ray caster: mean difference %.2f <= 1 level" % diff.mean())
+check(diff.max() <= 12, "volume over the opaque sphere = ray caster: no pixel off by more than 12 levels (%d)" % diff.max())
+
+# Without the sphere, the mapper draws exactly the image filter's image.
+f = tetflow.vtkCompositionNetworkImageFilter()
+f.SetInputData(tets)
+f.SetCamera(cam)
+f.SetVolumeProperty(prop)
+f.SetSize(W, H)
+f.Update()
+rgba = ns.vtk_to_numpy(f.GetOutput().GetPointData().GetScalars()).reshape(H, W, 4)
+vol = vtk.vtkVolume()
+vol.SetMapper(mapper)
+vol.SetProperty(prop)
+ren = vtk.vtkRenderer()
+ren.AddVolume(vol)
+ren.SetActiveCamera(cam)
+win = window(W, H)
+win.AddRenderer(ren)
+ren.ResetCameraClippingRange()
+win.Render()
+alone = grab(win)
+win.Finalize()
+d = np.abs(alone.astype(int) - np.rint(rgba[..., :3] * 255).astype(int)).max()
+check(d <= 1, "the mapper draws the image filter's image (max difference %d/255)" % d)
+
+candidate = os.path.join(os.getcwd(), "MapperSPXSphere.png")
+img = vtk.vtkImageData()
+img.SetDimensions(W, H, 1)
+img.GetPointData().SetScalars(ns.numpy_to_vtk(ours.reshape(-1, 3), deep=1))
+writer = vtk.vtkPNGWriter()
+writer.SetFileName(candidate)
+writer.SetInputData(img)
+writer.Write()
+if not os.path.exists(BASELINE):
+    check(False, "baseline %s exists (candidate written to %s)" % (BASELINE, candidate))
+reader = vtk.vtkPNGReader()
+reader.SetFileName(BASELINE)
+reader.Update()
+base = ns.vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars()).reshape(H, W, -1)[..., :3]
+bd = np.abs(base.astype(int) - ours.astype(int)).max(axis=2)
+check(float((bd > 1).mean()) <= 0.001, "matches the baseline within 1/255 on 99.9%% of pixels (max %d)" % bd.max())

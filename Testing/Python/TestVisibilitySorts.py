@@ -1,0 +1,84 @@
+"""The visibility sorts: vtkVisibilitySort subclasses usable by VTK's own
+vtkProjectedTetrahedraMapper; on a Delaunay mesh the circumscribing-sphere
+sort gives the image of the exact topological sort, and the automatic choice
+takes it; on a hex-derived mesh the automatic choice is topological."""
+
+import numpy as np
+import vtk
+
+import tetflow
+from tetflow_testing import (check, dataset, diagonal, grab, property_for, tetflow_image, tetrahedralize,
+                             view_camera, window)
+
+# A Delaunay mesh of random points.
+rng = np.random.default_rng(7)
+pts = vtk.vtkPoints()
+for p in rng.random((800, 3)):
+    pts.InsertNextPoint(*p)
+poly = vtk.vtkPolyData()
+poly.SetPoints(pts)
+dl = vtk.vtkDelaunay3D()
+dl.SetInputData(poly)
+dl.Update()
+grid = dl.GetOutput()
+s = vtk.vtkFloatArray()
+s.SetName("s")
+for i in range(grid.GetNumberOfPoints()):
+    x, y, z = grid.GetPoint(i)
+    s.InsertNextValue(np.sin(6 * x) * np.cos(5 * y) + z)
+grid.GetPointData().SetScalars(s)
+tets = tetrahedralize(grid, "s")
+prop = property_for(s.GetRange(), diagonal(tets) / 4.0)
+for persp in (False, True):
+    cam = view_camera(tets, 35, 25, parallel=not persp)
+    auto, fa = tetflow_image(tets, prop, cam, 200, 200, 0)
+    sphere, _ = tetflow_image(tets, prop, cam, 200, 200, 1)
+    topo, ft = tetflow_image(tets, prop, cam, 200, 200, 2)
+    check(fa.GetSortName() == "vtkCircumsphereVisibilitySort",
+          "Delaunay mesh: automatic sort is the circumsphere sort (%s)" % fa.GetSortReason())
+    d = np.abs(sphere - topo).max()
+    check(d <= 1.0 / 255, "Delaunay mesh (%s): circumsphere image = topological image within 1/255 (%.2e)"
+          % ("perspective" if persp else "parallel", d))
+    check(ft.GetNumberOfCycleBreaks() == 0, "Delaunay mesh: no cycles")
+
+# Hex-derived mesh: not Delaunay, automatic choice is the topological sort.
+bf, array = dataset("bluntfin")
+bft = tetrahedralize(bf, array)
+_, f = tetflow_image(bft, property_for(bft.GetPointData().GetScalars().GetRange(), diagonal(bft) / 10), 
+                     view_camera(bft, 30, 20), 64, 64, 0)
+check(f.GetSortName() == "vtkTopologicalVisibilitySort", "Blunt Fin: topological sort chosen (%s)" % f.GetSortReason())
+
+# The sorts plug into VTK's own projected tetrahedra mapper.
+for cls in (tetflow.vtkCircumsphereVisibilitySort, tetflow.vtkTopologicalVisibilitySort,
+            tetflow.vtkCentroidVisibilitySort):
+    mapper = vtk.vtkProjectedTetrahedraMapper()
+    mapper.SetInputData(tets)
+    mapper.SetVisibilitySort(cls())
+    vol = vtk.vtkVolume()
+    vol.SetMapper(mapper)
+    vol.SetProperty(prop)
+    ren = vtk.vtkRenderer()
+    ren.AddVolume(vol)
+    ren.SetActiveCamera(view_camera(tets, 35, 25))
+    win = window(128, 128)
+    win.AddRenderer(ren)
+    ren.ResetCameraClippingRange()
+    win.Render()
+    img = grab(win)
+    win.Finalize()
+    check(img.max() > 20, "vtkProjectedTetrahedraMapper renders with %s" % cls.__name__)
+    sort = cls()
+    sort.SetInput(tets)
+    sort.SetCamera(ren.GetActiveCamera())
+    sort.SetMaxCellsReturned(1000)
+    sort.InitTraversal()
+    seen = 0
+    ids = set()
+    while True:
+        cells = sort.GetNextCells()
+        if cells is None:
+            break
+        for k in range(cells.GetNumberOfTuples()):
+            ids.add(cells.GetValue(k))
+        seen += cells.GetNumberOfTuples()
+    check(seen == tets.GetNumberOfCells() and len(ids) == seen, "%s returns every cell once" % cls.__name__)
