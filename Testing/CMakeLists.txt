@@ -5,8 +5,7 @@ set(tetflow_test_env
   "PYTHONPATH=${CMAKE_BINARY_DIR}/${tetflow_python_destination}:${CMAKE_CURRENT_SOURCE_DIR}/Python"
   "LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
   "TETFLOW_DATA=${TETFLOW_DATA_DIR}"
-  "TETFLOW_BASELINE=${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline"
-  "TETFLOW_COMMAND=${CMAKE_SOURCE_DIR}/Wrapping/Python/tetflow-command.py")
+  "TETFLOW_BASELINE=${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline")
 
 function (tetflow_python_test name script)
   add_test(NAME ${name} COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/Python/${script}" ${ARGN})

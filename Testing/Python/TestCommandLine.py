@@ -10,11 +10,11 @@ import tempfile
 
 from tetflow_testing import DATA, check
 
-COMMAND = os.environ.get("TETFLOW_COMMAND")
 
 
 def tetflow(*args):
-    p = subprocess.run([sys.executable, COMMAND] + list(args), capture_output=True, text=True, timeout=600)
+    # The build tree's package (what "tetflow" runs once installed).
+    p = subprocess.run([sys.executable, "-m", "tetflow.cli"] + list(args), capture_output=True, text=True, timeout=600)
     return p.returncode, p.stdout, p.stderr
 
 

@@ -283,8 +283,10 @@ def build_parser():
 
 
 def main(argv=None):
-    from vtkmodules.vtkCommonCore import vtkObject
+    from vtkmodules.vtkCommonCore import vtkLogger, vtkObject
+    # Errors reach the user as one line through our observers, not VTK's log.
     vtkObject.GlobalWarningDisplayOff()
+    vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
     try:
         parser = build_parser()
         args = parser.parse_args(argv)
@@ -309,3 +311,7 @@ def main(argv=None):
     except Exception as e:  # never a traceback
         sys.stderr.write("tetflow: error: internal error: %s: %s\n" % (type(e).__name__, str(e).replace("\n", " ")))
         return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
