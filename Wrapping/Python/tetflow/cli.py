@@ -296,8 +296,7 @@ def main(argv=None):
         if args.command == "render":
             return cmd_render(args)
         if args.command == "bench":
-            from .bench import cmd_bench
-            return cmd_bench(args)
+            raise TetFlowError("bench: the side-by-side benchmark is not implemented yet")
         raise TetFlowError("unknown command %s" % args.command)
     except TetFlowError as e:
         sys.stderr.write("tetflow: error: %s\n" % str(e).replace("\n", " "))
