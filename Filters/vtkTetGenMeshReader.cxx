@@ -20,6 +20,7 @@
 #include <cmath>
 #include <limits>
 #include <new>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,44 @@ bool HeaderField(const tetflow::TextFile& file, size_t i, long long fallback, lo
     return true;
   }
   return file.ParseInteger(i, value);
+}
+
+// Reads the next record "<index> values..." of a .node or .ele file: the
+// indices must start at 0 or 1 and be consecutive, and the line must have
+// perLine tokens.  On failure, message says why.
+bool ReadIndexedRecord(tetflow::TextFile& file, const char* what, const char* whatPlural,
+  vtkIdType i, vtkIdType n, size_t perLine, const std::string& layout, long long& base,
+  long long& index, std::string& message)
+{
+  std::ostringstream out;
+  if (!file.NextLine())
+  {
+    out << "unexpected end of file after " << i << " of " << n << " " << whatPlural;
+  }
+  else if (!file.ParseInteger(0, index))
+  {
+    out << "invalid " << what << " index " << file.Quoted(0);
+  }
+  else if (i == 0 && index != 0 && index != 1)
+  {
+    out << "the first " << what << " index is " << index << " (expected 0 or 1)";
+  }
+  else if (i != 0 && index != base + i)
+  {
+    out << what << " index " << index << " where " << base + i
+        << " was expected (indices must be consecutive)";
+  }
+  else if (file.NumberOfTokens() != perLine)
+  {
+    out << what << " " << index << " has " << file.NumberOfTokens() - 1
+        << " values after its index, expected " << perLine - 1 << " (" << layout << ")";
+  }
+  if (i == 0)
+  {
+    base = index;
+  }
+  message = out.str();
+  return message.empty();
 }
 }
 
@@ -198,35 +237,16 @@ int vtkTetGenMeshReader::ReadNodes(const std::string& name, vtkUnstructuredGrid*
   }
 
   long long indexBase = 0;
+  const std::string pointLayout = "x y z, " + std::to_string(nattr) + " attributes, " +
+    std::to_string(markers) + " boundary markers";
   for (vtkIdType i = 0; i < np; ++i)
   {
-    if (!file.NextLine())
+    long long index = 0;
+    std::string message;
+    if (!ReadIndexedRecord(file, "point", "points", i, np, perLine, pointLayout, indexBase, index,
+          message))
     {
-      tetflowTetGenError("unexpected end of file after " << i << " of " << np << " points");
-    }
-    long long index;
-    if (!file.ParseInteger(0, index))
-    {
-      tetflowTetGenError("invalid point index " << file.Quoted(0));
-    }
-    if (i == 0)
-    {
-      if (index != 0 && index != 1)
-      {
-        tetflowTetGenError("the first point index is " << index << " (expected 0 or 1)");
-      }
-      indexBase = index;
-    }
-    else if (index != indexBase + i)
-    {
-      tetflowTetGenError("point index " << index << " where " << indexBase + i
-                                        << " was expected (indices must be consecutive)");
-    }
-    if (file.NumberOfTokens() != perLine)
-    {
-      tetflowTetGenError("point " << index << " has " << file.NumberOfTokens() - 1
-                                  << " values after its index, expected " << perLine - 1 << " (x y z, "
-                                  << nattr << " attributes, " << markers << " boundary markers)");
+      tetflowTetGenError(message);
     }
     for (size_t c = 0; c < 3; ++c)
     {
@@ -370,36 +390,16 @@ int vtkTetGenMeshReader::ReadElements(const std::string& name, vtkUnstructuredGr
   }
 
   long long elementBase = 0;
+  const std::string elementLayout =
+    std::to_string(npt) + " nodes, " + std::to_string(nattr) + " region attributes";
   for (vtkIdType t = 0; t < nt; ++t)
   {
-    if (!file.NextLine())
+    long long index = 0;
+    std::string message;
+    if (!ReadIndexedRecord(file, "tetrahedron", "tetrahedra", t, nt, perLine, elementLayout,
+          elementBase, index, message))
     {
-      tetflowTetGenError("unexpected end of file after " << t << " of " << nt << " tetrahedra");
-    }
-    long long index;
-    if (!file.ParseInteger(0, index))
-    {
-      tetflowTetGenError("invalid tetrahedron index " << file.Quoted(0));
-    }
-    if (t == 0)
-    {
-      if (index != 0 && index != 1)
-      {
-        tetflowTetGenError("the first tetrahedron index is " << index << " (expected 0 or 1)");
-      }
-      elementBase = index;
-    }
-    else if (index != elementBase + t)
-    {
-      tetflowTetGenError("tetrahedron index " << index << " where " << elementBase + t
-                                              << " was expected (indices must be consecutive)");
-    }
-    if (file.NumberOfTokens() != perLine)
-    {
-      tetflowTetGenError("tetrahedron " << index << " has " << file.NumberOfTokens() - 1
-                                        << " values after its index, expected " << perLine - 1
-                                        << " (" << npt << " nodes, " << nattr
-                                        << " region attributes)");
+      tetflowTetGenError(message);
     }
     offset[t] = 4 * t;
     for (size_t k = 0; k < static_cast<size_t>(npt); ++k)

@@ -10,7 +10,7 @@ import vtk
 from vtkmodules.util import numpy_support as ns
 
 import tetflow
-from tetflow_testing import check
+from tetflow_testing import check, tetflow_image
 
 P0 = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
 P = P0
@@ -59,13 +59,7 @@ def camera(direction, up):
 
 
 def render(ug, p, cam, n):
-    f = tetflow.vtkCompositionNetworkImageFilter()
-    f.SetInputData(ug)
-    f.SetCamera(cam)
-    f.SetVolumeProperty(p)
-    f.SetSize(n, n)
-    f.Update()
-    return ns.vtk_to_numpy(f.GetOutput().GetPointData().GetScalars()).reshape(n, n, 4), f
+    return tetflow_image(ug, p, cam, n, n)
 
 
 def pixel_ray(cam, i, j, n):

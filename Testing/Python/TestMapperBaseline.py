@@ -12,7 +12,8 @@ import vtk
 from vtkmodules.util import numpy_support as ns
 
 import tetflow
-from tetflow_testing import check, dataset, diagonal, grab, property_for, tetrahedralize, view_camera, window
+from tetflow_testing import (check, dataset, diagonal, property_for, raycast_mapper, render_volume, tetflow_image,
+                             tetrahedralize, view_camera)
 
 BASELINE = os.path.join(os.environ.get("TETFLOW_BASELINE", ""), "MapperSPXSphere.png")
 W = H = 400
@@ -24,10 +25,7 @@ b = tets.GetBounds()
 cam = view_camera(tets, 30, 20)
 
 
-def scene(mapper, camera):
-    vol = vtk.vtkVolume()
-    vol.SetMapper(mapper)
-    vol.SetProperty(prop)
+def sphere_actor():
     sphere = vtk.vtkSphereSource()
     sphere.SetCenter((b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2)
     sphere.SetRadius(0.15 * diagonal(tets))
@@ -38,18 +36,11 @@ def scene(mapper, camera):
     actor = vtk.vtkActor()
     actor.SetMapper(sm)
     actor.GetProperty().SetColor(0.9, 0.9, 0.9)
-    ren = vtk.vtkRenderer()
-    ren.AddActor(actor)
-    ren.AddVolume(vol)
-    ren.SetBackground(0, 0, 0)
-    ren.SetActiveCamera(camera)
-    win = window(W, H)
-    win.AddRenderer(ren)
-    ren.ResetCameraClippingRange()
-    win.Render()
-    img = grab(win)
-    win.Finalize()
-    return img
+    return actor
+
+
+def scene(mapper, camera):
+    return render_volume(mapper, prop, camera, W, H, [sphere_actor()])
 
 
 mapper = tetflow.vtkCompositionNetworkVolumeMapper()
@@ -59,11 +50,7 @@ mapper.SelectScalarArray(array)
 ours = scene(mapper, cam)
 check(mapper.GetNumberOfFragments() > 0, "the mapper rendered %d fragments" % mapper.GetNumberOfFragments())
 
-rc = vtk.vtkUnstructuredGridVolumeRayCastMapper()
-rc.SetInputData(tets)
-rc.SetRayIntegrator(vtk.vtkUnstructuredGridLinearRayIntegrator())
-rc.AutoAdjustSampleDistancesOff()
-rc.SetImageSampleDistance(1.0)
+rc = raycast_mapper(tets)
 theirs = scene(rc, cam)
 
 # Where the sphere is, the rays of both mappers stop at the same depth.  The
@@ -84,25 +71,8 @@ check(diff.mean() <= 1.0, "volume over the opaque sphere = ray caster: mean diff
 check(diff.max() <= 12, "volume over the opaque sphere = ray caster: no pixel off by more than 12 levels (%d)" % diff.max())
 
 # Without the sphere, the mapper draws exactly the image filter's image.
-f = tetflow.vtkCompositionNetworkImageFilter()
-f.SetInputData(tets)
-f.SetCamera(cam)
-f.SetVolumeProperty(prop)
-f.SetSize(W, H)
-f.Update()
-rgba = ns.vtk_to_numpy(f.GetOutput().GetPointData().GetScalars()).reshape(H, W, 4)
-vol = vtk.vtkVolume()
-vol.SetMapper(mapper)
-vol.SetProperty(prop)
-ren = vtk.vtkRenderer()
-ren.AddVolume(vol)
-ren.SetActiveCamera(cam)
-win = window(W, H)
-win.AddRenderer(ren)
-ren.ResetCameraClippingRange()
-win.Render()
-alone = grab(win)
-win.Finalize()
+rgba, _ = tetflow_image(tets, prop, cam, W, H)
+alone = render_volume(mapper, prop, cam, W, H)
 d = np.abs(alone.astype(int) - np.rint(rgba[..., :3] * 255).astype(int)).max()
 check(d <= 1, "the mapper draws the image filter's image (max difference %d/255)" % d)
 

@@ -7,8 +7,8 @@ import numpy as np
 import vtk
 
 import tetflow
-from tetflow_testing import (check, dataset, diagonal, grab, property_for, tetflow_image, tetrahedralize,
-                             view_camera, window)
+from tetflow_testing import (check, dataset, diagonal, property_for, render_volume, tetflow_image, tetrahedralize,
+                             view_camera)
 
 # A Delaunay mesh of random points.
 rng = np.random.default_rng(7)
@@ -54,22 +54,12 @@ for cls in (tetflow.vtkCircumsphereVisibilitySort, tetflow.vtkTopologicalVisibil
     mapper = vtk.vtkProjectedTetrahedraMapper()
     mapper.SetInputData(tets)
     mapper.SetVisibilitySort(cls())
-    vol = vtk.vtkVolume()
-    vol.SetMapper(mapper)
-    vol.SetProperty(prop)
-    ren = vtk.vtkRenderer()
-    ren.AddVolume(vol)
-    ren.SetActiveCamera(view_camera(tets, 35, 25))
-    win = window(128, 128)
-    win.AddRenderer(ren)
-    ren.ResetCameraClippingRange()
-    win.Render()
-    img = grab(win)
-    win.Finalize()
+    camera = view_camera(tets, 35, 25)
+    img = render_volume(mapper, prop, camera, 128, 128)
     check(img.max() > 20, "vtkProjectedTetrahedraMapper renders with %s" % cls.__name__)
     sort = cls()
     sort.SetInput(tets)
-    sort.SetCamera(ren.GetActiveCamera())
+    sort.SetCamera(camera)
     sort.SetMaxCellsReturned(1000)
     sort.InitTraversal()
     seen = 0

@@ -109,18 +109,15 @@ def grab(win):
     return ns.vtk_to_numpy(w2i.GetOutput().GetPointData().GetScalars()).reshape(h, w, 3).copy()
 
 
-def raycast_reference(tets, prop, camera, width, height):
-    """VTK's vtkUnstructuredGridVolumeRayCastMapper with the exact linear
-    integrator, over black: uint8 H x W x 3."""
-    mapper = vtk.vtkUnstructuredGridVolumeRayCastMapper()
-    mapper.SetInputData(tets)
-    mapper.SetRayIntegrator(vtk.vtkUnstructuredGridLinearRayIntegrator())
-    mapper.AutoAdjustSampleDistancesOff()
-    mapper.SetImageSampleDistance(1.0)
+def render_volume(mapper, prop, camera, width, height, actors=()):
+    """One volume (and optional opaque actors) in an offscreen window over
+    black: uint8 H x W x 3."""
     vol = vtk.vtkVolume()
     vol.SetMapper(mapper)
     vol.SetProperty(prop)
     ren = vtk.vtkRenderer()
+    for actor in actors:
+        ren.AddActor(actor)
     ren.AddVolume(vol)
     ren.SetBackground(0, 0, 0)
     ren.SetActiveCamera(camera)
@@ -131,6 +128,21 @@ def raycast_reference(tets, prop, camera, width, height):
     image = grab(win)
     win.Finalize()
     return image
+
+
+def raycast_mapper(tets):
+    """vtkUnstructuredGridVolumeRayCastMapper with the exact linear integrator."""
+    mapper = vtk.vtkUnstructuredGridVolumeRayCastMapper()
+    mapper.SetInputData(tets)
+    mapper.SetRayIntegrator(vtk.vtkUnstructuredGridLinearRayIntegrator())
+    mapper.AutoAdjustSampleDistancesOff()
+    mapper.SetImageSampleDistance(1.0)
+    return mapper
+
+
+def raycast_reference(tets, prop, camera, width, height):
+    """VTK's exact ray caster over black: uint8 H x W x 3."""
+    return render_volume(raycast_mapper(tets), prop, camera, width, height)
 
 
 def ray_caster_camera(camera, width, height):
