@@ -24,3 +24,9 @@ vtk_module_add_module(TetFlow::Rendering
   CLASSES ${classes}
   SOURCES ${private_sources}
   PRIVATE_HEADERS ${private_headers})
+
+# The per-pixel kernels never look at errno, and the library's own functions
+# are not interposed: let the compiler inline sqrt/floor and our calls.
+if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  vtk_module_compile_options(TetFlow::Rendering PRIVATE -fno-math-errno -fno-semantic-interposition)
+endif ()

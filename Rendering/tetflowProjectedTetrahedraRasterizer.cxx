@@ -185,35 +185,33 @@ inline void ShadeSegment(const TileContext& ctx, const TetSetup& ts, int i, int 
   ++st.Fragments;
 }
 
-// Edge function with exact antisymmetry: both triangles that share an edge
-// evaluate it from the same endpoint order, so a pixel on the edge belongs
-// to exactly one of them (ties: the edge's direction decides).
+// Edge of a triangle as A x + B y + C >= 0 (inside), from a canonical
+// endpoint order: the two triangles that share an edge compute the same
+// coefficients up to an exact negation, hence the same crossing x = v of
+// every pixel row, and the tie rule (a pixel exactly on the edge goes to
+// the side the edge's direction picks) gives it to exactly one of them.
 struct Edge
 {
-  double A, B, C;  // E(x, y) = A x + B y + C, > 0 inside
+  double A, B, C, InvA;
   bool IncludeZero;
   void Set(const Vec2& p, const Vec2& q)
   {
     const bool swap = (q.X < p.X) || (q.X == p.X && q.Y < p.Y);
     const Vec2& a = swap ? q : p;
     const Vec2& b = swap ? p : q;
-    // orient(a, b, x) = (b - a) x (x - a)
     A = -(b.Y - a.Y);
     B = (b.X - a.X);
     C = -(A * a.X + B * a.Y);
+    InvA = A != 0.0 ? 1.0 / A : 0.0;
     if (swap)
     {
       A = -A;
       B = -B;
       C = -C;
+      InvA = -InvA;
     }
     const double dx = q.X - p.X, dy = q.Y - p.Y;
     IncludeZero = dy > 0.0 || (dy == 0.0 && dx < 0.0);
-  }
-  bool Inside(double x, double y) const
-  {
-    const double e = A * x + B * y + C;
-    return e > 0.0 || (e == 0.0 && IncludeZero);
   }
 };
 
@@ -239,22 +237,43 @@ void RasterTriangle(const TileContext& ctx, const TetSetup& ts, Vec2 a, Vec2 b, 
   {
     return;
   }
-  Edge e0, e1, e2;
-  e0.Set(a, b);
-  e1.Set(b, c);
-  e2.Set(c, a);
+  Edge e[3];
+  e[0].Set(a, b);
+  e[1].Set(b, c);
+  e[2].Set(c, a);
   const Affine& n1 = ts.Num[f1];
   const Affine& d1 = ts.Den[f1];
   const Affine& n2 = ts.Num[f2];
   const Affine& d2 = ts.Den[f2];
   for (int j = iy0; j <= iy1; ++j)
   {
-    for (int i = ix0; i <= ix1; ++i)
+    double lo = ix0, hi = ix1;
+    bool empty = false;
+    for (const Edge& edge : e)
     {
-      if (!e0.Inside(i, j) || !e1.Inside(i, j) || !e2.Inside(i, j))
+      const double r = -(edge.B * j + edge.C);  // inside: A x >= r
+      if (edge.A > 0.0)
       {
-        continue;
+        const double v = r * edge.InvA;  // x >= v
+        lo = std::max(lo, edge.IncludeZero ? std::ceil(v) : std::floor(v) + 1.0);
       }
+      else if (edge.A < 0.0)
+      {
+        const double v = r * edge.InvA;  // x <= v
+        hi = std::min(hi, edge.IncludeZero ? std::floor(v) : std::ceil(v) - 1.0);
+      }
+      else if (!(r < 0.0 || (r == 0.0 && edge.IncludeZero)))
+      {
+        empty = true;
+      }
+    }
+    if (empty || lo > hi)
+    {
+      continue;
+    }
+    const int i0 = static_cast<int>(lo), i1 = static_cast<int>(hi);
+    for (int i = i0; i <= i1; ++i)
+    {
       const double den1 = d1(i, j), den2 = d2(i, j);
       if (den1 == 0.0 || den2 == 0.0)
       {

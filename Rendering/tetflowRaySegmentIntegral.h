@@ -17,8 +17,10 @@
 //           x0 = a/(2 sqrt k)
 //   k < 0:  Psi = 1/sqrt(-k) [D(a/(2 sqrt(-k))) - zeta D(b/(2 sqrt(-k)))]
 //
-// Both lose digits as k -> 0, where instead exp(-m u + k u(1-u)) with
-// m = (a + b)/2 is expanded to first order in k:
+// For thin segments (a, b <= 0.1) the exponential itself is expanded, for
+// moderate ones (<= 2) Psi is integrated by Gauss-Legendre to 1e-8.  The
+// closed forms lose digits as k -> 0, where instead exp(-m u + k u(1-u))
+// with m = (a + b)/2 is expanded to first order in k:
 //
 //   Psi = (1 - e^-m)/m + k J(m) + O(k^2/60),  J(m) = int_0^1 u(1-u) e^{-mu} du
 //
@@ -29,24 +31,60 @@
 #define tetflowRaySegmentIntegral_h
 
 #include <cmath>
-#include <vector>
+#include <cstdint>
+#include <cstring>
 
 namespace tetflow
 {
 
-/** Dawson's integral D(x) = exp(-x^2) int_0^x exp(t^2) dt, x >= 0, by
- *  Rybicki's exponentially convergent sum (absolute error below 2e-7). */
+/** exp(x) for x <= 0 to a relative 1e-8: x log2(e) = k + f with k an
+ *  integer and |f| <= 1/2, e^{f ln 2} by its Taylor series to the 7th power
+ *  (remainder below 5e-9), 2^k put straight into the exponent bits. */
+inline double FastExp(double x)
+{
+  if (x < -700.0)
+  {
+    return 0.0;
+  }
+  const double t = x * 1.4426950408889634;
+  const double k = std::nearbyint(t);
+  const double y = (t - k) * 0.6931471805599453;
+  const double p = 1.0 +
+    y * (1.0 + y * (0.5 + y * (1.0 / 6 + y * (1.0 / 24 + y * (1.0 / 120 + y * (1.0 / 720 + y * (1.0 / 5040)))))));
+  const int64_t bits = (static_cast<int64_t>(k) + 1023) << 52;
+  double scale;
+  std::memcpy(&scale, &bits, sizeof(scale));
+  return p * scale;
+}
+
+/** Dawson's integral D(x) = exp(-x^2) int_0^x exp(t^2) dt, x >= 0: its
+ *  Taylor series to x^11 below 0.2 (remainder < 1e-11), elsewhere Rybicki's
+ *  sum D(x) = lim_{h->0} pi^-1/2 sum_{n odd} exp(-(x - nh)^2)/n with h = 0.2
+ *  (discretization error ~exp(-(pi/2h)^2) = 1e-27) truncated after 16 terms
+ *  (the next weight is exp(-6.2^2) = 2e-17). */
 inline double Dawson(double x)
 {
   if (x < 0.2)
   {
     const double x2 = x * x;
-    return x * (1.0 - (2.0 / 3.0) * x2 * (1.0 - 0.4 * x2 * (1.0 - (2.0 / 7.0) * x2)));
+    return x *
+      (1.0 + x2 * (-2.0 / 3 + x2 * (4.0 / 15 + x2 * (-8.0 / 105 + x2 * (16.0 / 945 + x2 * (-32.0 / 10395))))));
   }
-  constexpr double h = 0.4;
-  // c_i = exp(-((2i - 1) h)^2)
-  static const double c[6] = { std::exp(-0.16), std::exp(-1.44), std::exp(-4.0), std::exp(-7.84),
-    std::exp(-12.96), std::exp(-19.36) };
+  constexpr double h = 0.2;
+  constexpr int terms = 16;
+  struct Weights
+  {
+    double c[terms];
+    Weights()
+    {
+      for (int i = 0; i < terms; ++i)
+      {
+        const double t = (2 * i + 1) * h;
+        c[i] = std::exp(-t * t);
+      }
+    }
+  };
+  static const Weights w;
   const int n0 = 2 * static_cast<int>(0.5 * x / h + 0.5);
   const double xp = x - n0 * h;
   double e1 = std::exp(2.0 * xp * h);
@@ -54,9 +92,9 @@ inline double Dawson(double x)
   double d1 = n0 + 1.0;
   double d2 = d1 - 2.0;
   double sum = 0.0;
-  for (int i = 0; i < 6; ++i)
+  for (int i = 0; i < terms; ++i)
   {
-    sum += c[i] * (e1 / d1 + 1.0 / (d2 * e1));
+    sum += w.c[i] * (e1 / d1 + 1.0 / (d2 * e1));
     d1 += 2.0;
     d2 -= 2.0;
     e1 *= e2;
@@ -81,6 +119,36 @@ inline double MeanTransmittance(double a, double b, double zeta)
 {
   const double k = 0.5 * (b - a);
   const double m = 0.5 * (a + b);
+  if (a <= 0.1 && b <= 0.1)
+  {
+    // Thin segments (most of them): Psi = sum_n (-1)^n/n! int_0^1 g^n,
+    // g = a u + k u^2 <= 0.1, to n = 5 (remainder below 0.1^6/720 = 1.4e-9).
+    // (Multiplications by constant reciprocals: divisions are far slower.)
+    const double a2 = a * a, k2 = k * k;
+    const double g1 = a * 0.5 + k * (1.0 / 3);
+    const double g2 = a2 * (1.0 / 3) + a * k * 0.5 + k2 * 0.2;
+    const double g3 = a2 * a * 0.25 + a2 * k * 0.6 + a * k2 * 0.5 + k2 * k * (1.0 / 7);
+    const double g4 = a2 * a2 * 0.2 + a2 * a * k * (2.0 / 3) + a2 * k2 * (6.0 / 7) + a * k2 * k * 0.5 +
+      k2 * k2 * (1.0 / 9);
+    const double g5 = a2 * a2 * a * (1.0 / 6) + a2 * a2 * k * (5.0 / 7) + a2 * a * k2 * 1.25 +
+      a2 * k2 * k * (10.0 / 9) + a * k2 * k2 * 0.5 + k2 * k2 * k * (1.0 / 11);
+    return 1.0 - g1 + g2 * 0.5 - g3 * (1.0 / 6) + g4 * (1.0 / 24) - g5 * (1.0 / 120);
+  }
+  if (a <= 2.0 && b <= 2.0)
+  {
+    // Moderate depths: 6-point Gauss-Legendre.  The integrand is entire and
+    // its 12th derivative is at most (a + |b - a|)^12 <= 4^12, so the error
+    // is below 2e-16 * 4^12 = 3e-9.
+    static const double x[3] = { 0.2386191860831969, 0.6612093864662645, 0.9324695142031521 };
+    static const double w[3] = { 0.4679139345726910, 0.3607615730481386, 0.1713244923791704 };
+    double sum = 0.0;
+    for (int i = 0; i < 3; ++i)
+    {
+      const double u0 = 0.5 * (1.0 - x[i]), u1 = 0.5 * (1.0 + x[i]);
+      sum += w[i] * (FastExp(-u0 * (a + k * u0)) + FastExp(-u1 * (a + k * u1)));
+    }
+    return 0.5 * sum;
+  }
   if (std::fabs(k) <= 1e-3)
   {
     double psi0, j;
@@ -106,50 +174,6 @@ inline double MeanTransmittance(double a, double b, double zeta)
   return (Dawson(0.5 * a / sk) - zeta * Dawson(0.5 * b / sk)) / sk;
 }
 
-/** Psi tabulated for speed: bilinear in (a/(1+a), b/(1+b)) on a 1025^2
- *  grid of exact values; absolute error below 2e-6 (checked by the tests
- *  against MeanTransmittance). */
-class MeanTransmittanceTable
-{
-public:
-  static constexpr int N = 1024;
-  static const MeanTransmittanceTable& Get()
-  {
-    static const MeanTransmittanceTable table;
-    return table;
-  }
-  double operator()(double a, double b) const
-  {
-    const double u = a / (1.0 + a) * N, v = b / (1.0 + b) * N;
-    int i = static_cast<int>(u), j = static_cast<int>(v);
-    i = i < N ? i : N - 1;
-    j = j < N ? j : N - 1;
-    const double fu = u - i, fv = v - j;
-    const float* row = &this->Values[static_cast<size_t>(i) * (N + 1) + j];
-    const double p00 = row[0], p01 = row[1], p10 = row[N + 1], p11 = row[N + 2];
-    return (1.0 - fu) * ((1.0 - fv) * p00 + fv * p01) + fu * ((1.0 - fv) * p10 + fv * p11);
-  }
-
-private:
-  MeanTransmittanceTable()
-    : Values(static_cast<size_t>(N + 1) * (N + 1))
-  {
-    for (int i = 0; i <= N; ++i)
-    {
-      for (int j = 0; j <= N; ++j)
-      {
-        // u = a/(1+a): a = u/(1-u); the last row and column are the limit a -> infinity.
-        const double u = static_cast<double>(i) / N, v = static_cast<double>(j) / N;
-        const double a = i == N ? 1e12 : u / (1.0 - u);
-        const double b = j == N ? 1e12 : v / (1.0 - v);
-        this->Values[static_cast<size_t>(i) * (N + 1) + j] =
-          static_cast<float>(MeanTransmittance(a, b, std::exp(-0.5 * (a + b))));
-      }
-    }
-  }
-  std::vector<float> Values;
-};
-
 /** Premultiplied colour and opacity of one linear piece, composited
  *  front-to-back under the accumulator rgba. */
 inline void IntegrateLinearPiece(double length, const float front[4], const float back[4],
@@ -161,8 +185,8 @@ inline void IntegrateLinearPiece(double length, const float front[4], const floa
   {
     return;
   }
-  const double zeta = std::exp(-0.5 * (a + b));
-  const double psi = MeanTransmittanceTable::Get()(a, b);
+  const double zeta = FastExp(-0.5 * (a + b));
+  const double psi = MeanTransmittance(a, b, zeta);
   const double wf = 1.0 - psi;
   const double wb = psi - zeta;
   const double remaining = 1.0 - rgba[3];

@@ -128,95 +128,40 @@ void TransferFunction::Build(vtkVolumeProperty* property, const double range[2])
     }
   }
   this->X = xs;
-  this->RGBT.resize(4 * xs.size());
+  const size_t n = xs.size();
+  this->RGBT.resize(4 * n);
   this->AllZeroAttenuation = true;
-  for (size_t i = 0; i < xs.size(); ++i)
+  for (size_t i = 0; i < n; ++i)
   {
     f(xs[i], &this->RGBT[4 * i]);
     this->AllZeroAttenuation = this->AllZeroAttenuation && this->RGBT[4 * i + 3] <= 0.0f;
   }
-}
-
-int TransferFunction::Interval(double s) const
-{
-  const int n = static_cast<int>(this->X.size());
-  if (s < this->X[0])
+  this->Slope.assign(4 * n, 0.0f);
+  for (size_t i = 0; i + 1 < n; ++i)
   {
-    return -1;
+    const double width = xs[i + 1] - xs[i];
+    for (int c = 0; c < 4; ++c)
+    {
+      this->Slope[4 * i + c] =
+        static_cast<float>((this->RGBT[4 * i + 4 + c] - this->RGBT[4 * i + c]) / width);
+    }
   }
-  const int i = static_cast<int>(std::upper_bound(this->X.begin(), this->X.end(), s) - this->X.begin()) - 1;
-  return std::min(i, n - 1);
-}
-
-void TransferFunction::Evaluate(double s, float out[4]) const
-{
-  const int n = static_cast<int>(this->X.size());
-  const int i = this->Interval(s);
-  if (i < 0 || i >= n - 1)
+  // 4 buckets a node, at least 256: the lookup then walks about one node.
+  const size_t buckets = std::max<size_t>(256, 4 * n);
+  const double span = xs.back() - xs.front();
+  this->BucketScale = span > 0.0 ? static_cast<double>(buckets) / span : 0.0;
+  this->Bucket.resize(buckets + 1);
+  size_t i = 0;
+  for (size_t k = 0; k <= buckets; ++k)
   {
-    const float* v = &this->RGBT[4 * (i < 0 ? 0 : n - 1)];
-    out[0] = v[0];
-    out[1] = v[1];
-    out[2] = v[2];
-    out[3] = v[3];
-    return;
-  }
-  const double w = (s - this->X[i]) / (this->X[i + 1] - this->X[i]);
-  const float* v0 = &this->RGBT[4 * i];
-  const float* v1 = &this->RGBT[4 * i + 4];
-  for (int c = 0; c < 4; ++c)
-  {
-    out[c] = static_cast<float>(v0[c] + w * (v1[c] - v0[c]));
+    const double x = xs.front() + static_cast<double>(k) / this->BucketScale;
+    while (i + 1 < n && xs[i + 1] <= x)
+    {
+      ++i;
+    }
+    this->Bucket[k] = static_cast<int32_t>(span > 0.0 ? i : 0);
   }
 }
 
-void TransferFunction::IntegrateSegment(double sf, double sb, double length, double rgba[4]) const
-{
-  float front[4], back[4];
-  this->Evaluate(sf, front);
-  const int n = static_cast<int>(this->X.size());
-  const double ds = sb - sf;
-  if (ds == 0.0 || n < 2)
-  {
-    IntegrateLinearPiece(length, front, front, rgba);
-    return;
-  }
-  // Walk the nodes strictly between sf and sb, in the ray's direction.
-  double u0 = 0.0;
-  const double inv = 1.0 / ds;
-  if (ds > 0.0)
-  {
-    for (int k = this->Interval(sf) + 1; k < n && this->X[k] < sb; ++k)
-    {
-      if (this->X[k] <= sf)
-      {
-        continue;
-      }
-      const double u1 = (this->X[k] - sf) * inv;
-      const float* node = &this->RGBT[4 * k];
-      IntegrateLinearPiece(length * (u1 - u0), front, node, rgba);
-      std::copy(node, node + 4, front);
-      u0 = u1;
-    }
-  }
-  else
-  {
-    int k = this->Interval(sf);
-    if (k >= 0 && this->X[k] == sf)
-    {
-      --k;
-    }
-    for (; k >= 0 && this->X[k] > sb; --k)
-    {
-      const double u1 = (this->X[k] - sf) * inv;
-      const float* node = &this->RGBT[4 * k];
-      IntegrateLinearPiece(length * (u1 - u0), front, node, rgba);
-      std::copy(node, node + 4, front);
-      u0 = u1;
-    }
-  }
-  this->Evaluate(sb, back);
-  IntegrateLinearPiece(length * (1.0 - u0), front, back, rgba);
-}
 
 }

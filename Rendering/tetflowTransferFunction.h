@@ -13,6 +13,10 @@
 #ifndef tetflowTransferFunction_h
 #define tetflowTransferFunction_h
 
+#include "tetflowRaySegmentIntegral.h"
+
+#include <algorithm>
+#include <cstdint>
 #include <vector>
 
 class vtkVolumeProperty;
@@ -24,6 +28,10 @@ struct TransferFunction
 {
   std::vector<double> X;    // ascending node scalars
   std::vector<float> RGBT;  // per node: r, g, b, attenuation (opacity / unit distance)
+  std::vector<float> Slope; // per interval i: (RGBT[i+1] - RGBT[i]) / (X[i+1] - X[i])
+  // Uniform buckets over [X.front(), X.back()]: the interval at each bucket's start.
+  std::vector<int32_t> Bucket;
+  double BucketScale = 0.0;
 
   /** Samples component 0 of the property over [range[0], range[1]]. */
   void Build(vtkVolumeProperty* property, const double range[2]);
@@ -31,8 +39,11 @@ struct TransferFunction
   /** Value at scalar s (4 floats), constant beyond the end nodes. */
   void Evaluate(double s, float out[4]) const;
 
-  /** Index i with X[i] <= s < X[i+1], clamped to [0, n-2]; -1 below X[0]. */
+  /** Index i with X[i] <= s < X[i+1]; -1 below X[0], n-1 at or above X[n-1]. */
   int Interval(double s) const;
+
+  /** Value at s, known to lie in interval i (as Interval() returns it). */
+  void ValueIn(int i, double s, float out[4]) const;
 
   /** Integrates the segment whose scalar goes linearly from sf (front) to
    *  sb (back) over the given length, compositing under rgba. */
@@ -42,6 +53,98 @@ struct TransferFunction
 
   bool AllZeroAttenuation = true;
 };
+
+inline int TransferFunction::Interval(double s) const
+{
+  const int n = static_cast<int>(this->X.size());
+  if (!(s >= this->X[0]))
+  {
+    return -1;
+  }
+  if (s >= this->X[n - 1])
+  {
+    return n - 1;
+  }
+  int i = this->Bucket[static_cast<size_t>((s - this->X[0]) * this->BucketScale)];
+  while (this->X[i + 1] <= s)
+  {
+    ++i;
+  }
+  return i;
+}
+
+inline void TransferFunction::ValueIn(int i, double s, float out[4]) const
+{
+  const int n = static_cast<int>(this->X.size());
+  if (i < 0 || i >= n - 1)
+  {
+    const float* v = &this->RGBT[4 * (i < 0 ? 0 : n - 1)];
+    out[0] = v[0];
+    out[1] = v[1];
+    out[2] = v[2];
+    out[3] = v[3];
+    return;
+  }
+  const float w = static_cast<float>(s - this->X[i]);
+  const float* v = &this->RGBT[4 * i];
+  const float* d = &this->Slope[4 * i];
+  for (int c = 0; c < 4; ++c)
+  {
+    out[c] = v[c] + w * d[c];
+  }
+}
+
+inline void TransferFunction::Evaluate(double s, float out[4]) const
+{
+  this->ValueIn(this->Interval(s), s, out);
+}
+
+inline void TransferFunction::IntegrateSegment(double sf, double sb, double length, double rgba[4]) const
+{
+  float front[4], back[4];
+  const int n = static_cast<int>(this->X.size());
+  int k = this->Interval(sf);
+  this->ValueIn(k, sf, front);
+  const double ds = sb - sf;
+  if (ds == 0.0 || n < 2)
+  {
+    IntegrateLinearPiece(length, front, front, rgba);
+    return;
+  }
+  // Walk the nodes strictly between sf and sb, in the ray's direction; each
+  // piece between them is linear.
+  double u0 = 0.0;
+  const double inv = 1.0 / ds;
+  if (ds > 0.0)
+  {
+    for (++k; k < n && this->X[k] < sb; ++k)
+    {
+      const double u1 = (this->X[k] - sf) * inv;
+      const float* node = &this->RGBT[4 * k];
+      IntegrateLinearPiece(length * (u1 - u0), front, node, rgba);
+      std::copy(node, node + 4, front);
+      u0 = u1;
+    }
+    this->ValueIn(k - 1, sb, back);
+  }
+  else
+  {
+    if (k >= 0 && this->X[k] == sf)
+    {
+      --k;
+    }
+    for (; k >= 0 && this->X[k] > sb; --k)
+    {
+      const double u1 = (this->X[k] - sf) * inv;
+      const float* node = &this->RGBT[4 * k];
+      IntegrateLinearPiece(length * (u1 - u0), front, node, rgba);
+      std::copy(node, node + 4, front);
+      u0 = u1;
+    }
+    this->ValueIn(k, sb, back);
+  }
+  IntegrateLinearPiece(length * (1.0 - u0), front, back, rgba);
+}
 
 }
 

@@ -19,3 +19,8 @@ tetflow_python_test(Python.VisibilitySorts TestVisibilitySorts.py)
 tetflow_python_test(Python.AccuracySPX TestAccuracyVsRayCaster.py spx)
 tetflow_python_test(Python.AccuracyBluntFin TestAccuracyVsRayCaster.py bluntfin)
 tetflow_python_test(Python.MapperBaseline TestMapperBaseline.py)
+
+# C++ unit test of the header-only ray-segment kernels.
+add_executable(TestRaySegmentIntegral Cxx/TestRaySegmentIntegral.cxx)
+target_include_directories(TestRaySegmentIntegral PRIVATE "${CMAKE_SOURCE_DIR}/Rendering")
+add_test(NAME Cxx.RaySegmentIntegral COMMAND TestRaySegmentIntegral)
