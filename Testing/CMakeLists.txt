@@ -18,6 +18,9 @@ tetflow_python_test(Python.CommandLine TestCommandLine.py)
 tetflow_python_test(Python.VisibilitySorts TestVisibilitySorts.py)
 tetflow_python_test(Python.AccuracySPX TestAccuracyVsRayCaster.py spx)
 tetflow_python_test(Python.AccuracyBluntFin TestAccuracyVsRayCaster.py bluntfin)
+tetflow_python_test(Python.AccuracyCombustion TestAccuracyVsRayCaster.py comb)
+tetflow_python_test(Python.AccuracyOxygenPost TestAccuracyVsRayCaster.py post)
+tetflow_python_test(Python.AccuracyIronProtein TestAccuracyVsRayCaster.py ironprot)
 tetflow_python_test(Python.MapperBaseline TestMapperBaseline.py)
 
 # C++ unit test of the header-only ray-segment kernels.

@@ -41,8 +41,9 @@ def dataset(name):
         r.SetFileName(os.path.join(DATA, "vtkdata_small", "ironProt.vtk"))
         th = vtk.vtkThreshold()
         th.SetInputConnection(r.GetOutputPort())
-        th.SetLowerThreshold(80.0)
+        th.SetUpperThreshold(80.0)  # THRESHOLD_UPPER keeps values >= the upper threshold
         th.SetThresholdFunction(vtk.vtkThreshold.THRESHOLD_UPPER)
+        th.AllScalarsOff()  # as VTK's projected tetrahedra regression test does
         th.Update()
         return th.GetOutput(), "scalars"
     raise ValueError(name)
@@ -177,3 +178,108 @@ def errors(a, b):
     """RMSE and 99.9th percentile of |a - b|, full scale 255."""
     d = (np.asarray(a, float) - np.asarray(b, float)) / 255.0
     return math.sqrt(float((d ** 2).mean())), float(np.percentile(np.abs(d), 99.9))
+
+
+class BruteForceReference:
+    """An independent exact reference for single pixels: the ray against
+    every tetrahedron (barycentric coordinates are affine along the ray, so
+    each chord is where all four are >= 0), the chords sorted by depth, and
+    the emission-absorption integral by the midpoint rule (512 steps a chord,
+    exact transmittance), with the transfer functions sampled from VTK's
+    node lists.  No code is shared with TetFlow's renderer."""
+
+    def __init__(self, tets, prop):
+        self.P = ns.vtk_to_numpy(tets.GetPoints().GetData()).astype(float)
+        self.C = ns.vtk_to_numpy(tets.GetCells().GetConnectivityArray()).reshape(-1, 4).astype(np.int64)
+        self.S = ns.vtk_to_numpy(tets.GetPointData().GetScalars()).astype(float)
+        V0 = self.P[self.C[:, 0]]
+        T = np.stack([self.P[self.C[:, k]] - V0 for k in (1, 2, 3)], axis=2)
+        self.V0 = V0
+        self.Ti = np.linalg.inv(T)
+        ctf, otf = prop.GetRGBTransferFunction(), prop.GetScalarOpacity()
+        node = [0.0] * 6
+        cn = []
+        for i in range(ctf.GetSize()):
+            ctf.GetNodeValue(i, node)
+            cn.append(list(node[:4]))
+        self.cx = np.array([n[0] for n in cn])
+        self.crgb = np.array([n[1:4] for n in cn])
+        on = []
+        node4 = [0.0] * 4
+        for i in range(otf.GetSize()):
+            otf.GetNodeValue(i, node4)
+            on.append(list(node4[:2]))
+        self.ox = np.array([n[0] for n in on])
+        self.oy = np.array([n[1] for n in on])
+        self.unit = prop.GetScalarOpacityUnitDistance()
+
+    def set_view(self, camera, width, height):
+        """Screen boxes of the tetrahedra (pixel units, one pixel of margin),
+        so that pixel() only intersects the ray with those that can hit it."""
+        m = vtk.vtkMatrix4x4()
+        m.DeepCopy(camera.GetCompositeProjectionTransformMatrix(width / height, -1, 1))
+        M = np.array([[m.GetElement(r, c) for c in range(4)] for r in range(4)])
+        h = np.column_stack([self.P, np.ones(len(self.P))]) @ M.T
+        x = ((h[:, 0] / h[:, 3] + 1) * width - 1) / 2
+        y = ((h[:, 1] / h[:, 3] + 1) * height - 1) / 2
+        X, Y = x[self.C], y[self.C]
+        self.box = (X.min(1) - 1, X.max(1) + 1, Y.min(1) - 1, Y.max(1) + 1)
+
+    def pixel(self, origin, direction, i=None, j=None, steps=512):
+        """Premultiplied RGBA of the ray origin + t direction, t in [0, 1]
+        (of pixel (i, j) of the view set with set_view, if given)."""
+        if i is not None:
+            x0, x1, y0, y1 = self.box
+            cand = np.where((x0 <= i) & (i <= x1) & (y0 <= j) & (j <= y1))[0]
+        else:
+            cand = np.arange(len(self.C))
+        return self._pixel(origin, direction, cand, steps)
+
+    def _pixel(self, origin, direction, cand, steps):
+        l0 = np.einsum("nij,nj->ni", self.Ti[cand], origin - self.V0[cand])
+        l1 = np.einsum("nij,j->ni", self.Ti[cand], direction)
+        w0 = np.column_stack([1 - l0.sum(1), l0])
+        w1 = np.column_stack([-l1.sum(1), l1])
+        lo = np.zeros(len(cand))
+        hi = np.ones(len(cand))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            for k in range(4):
+                t = -w0[:, k] / w1[:, k]
+                lo = np.where(w1[:, k] > 0, np.maximum(lo, t), lo)
+                hi = np.where(w1[:, k] < 0, np.minimum(hi, t), hi)
+                lo = np.where((w1[:, k] == 0) & (w0[:, k] < 0), np.inf, lo)
+        hit = np.where(hi > lo)[0]
+        if len(hit) == 0:
+            return np.zeros(4)
+        hit = hit[np.argsort(lo[hit])]
+        cells = self.C[cand[hit]]
+        u = (np.arange(steps) + 0.5) / steps
+        t = lo[hit, None] + u[None, :] * (hi[hit] - lo[hit])[:, None]       # chords x steps
+        w = w0[hit, None, :] + t[..., None] * w1[hit, None, :]
+        s = np.einsum("csk,ck->cs", w, self.S[cells])
+        dt = ((hi[hit] - lo[hit]) * np.linalg.norm(direction) / steps)[:, None]
+        tau = np.interp(s, self.ox, self.oy) / self.unit
+        rgb = np.stack([np.interp(s, self.cx, self.crgb[:, c]) for c in range(3)], axis=-1)
+        depth = (tau * dt).ravel()
+        trans = np.exp(-np.concatenate([[0.0], np.cumsum(depth)[:-1]]))
+        alpha = 1.0 - np.exp(-depth)
+        out = (rgb.reshape(-1, 3) * (trans * alpha)[:, None]).sum(axis=0)
+        return np.array([*out, 1.0 - trans[-1] * math.exp(-depth[-1])])
+
+
+def pixel_rays(camera, width, height):
+    """origin(i, j), direction(i, j) of pixel-centre rays, near to far plane."""
+    m = vtk.vtkMatrix4x4()
+    m.DeepCopy(camera.GetCompositeProjectionTransformMatrix(width / height, -1, 1))
+    inv = vtk.vtkMatrix4x4()
+    vtk.vtkMatrix4x4.Invert(m, inv)
+
+    def unproject(x, y, z):
+        h = inv.MultiplyPoint((x, y, z, 1.0))
+        return np.array(h[:3]) / h[3]
+
+    def ray(i, j):
+        x, y = (2 * i + 1) / width - 1, (2 * j + 1) / height - 1
+        o = unproject(x, y, -1)
+        return o, unproject(x, y, 1) - o
+    return ray
