@@ -18,6 +18,8 @@
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
 
+#include <algorithm>
+
 vtkStandardNewMacro(vtkCompositionNetworkVolumeMapper);
 
 vtkCompositionNetworkVolumeMapper::vtkCompositionNetworkVolumeMapper()
@@ -99,36 +101,71 @@ void vtkCompositionNetworkVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->Depth.resize(npix);
   this->Image.resize(4 * npix);
   win->GetZbufferData(origin[0], origin[1], origin[0] + w - 1, origin[1] + h - 1, this->Depth.data());
+  // Without opaque geometry in front of the far plane, rays need no stop.
+  const bool opaque =
+    std::any_of(this->Depth.begin(), this->Depth.end(), [](float z) { return z < 1.0f; });
 
   this->Engine->Method = static_cast<tetflow::SortMethod>(this->SortMethod);
   this->InvokeEvent(vtkCommand::VolumeMapperRenderStartEvent, nullptr);
   if (!this->Engine->Render(vol->GetProperty(), ren->GetActiveCamera(), vol->GetMatrix(), w, h,
-        this->Depth.data(), this->Image.data(), error))
+        opaque ? this->Depth.data() : nullptr, this->Image.data(), error))
   {
     vtkErrorMacro("Rendering failed: " << error);
     return;
   }
   this->InvokeEvent(vtkCommand::VolumeMapperRenderEndEvent, nullptr);
-
-  // Premultiplied "over": C = C_volume + (1 - A_volume) C_framebuffer.
-  if (glwin)
-  {
-    vtkOpenGLState* state = glwin->GetState();
-    vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
-    vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
-    vtkOpenGLState::ScopedglDepthMask depthMask(state);
-    state->vtkglEnable(GL_BLEND);
-    state->vtkglDisable(GL_DEPTH_TEST);
-    state->vtkglDepthMask(GL_FALSE);
-    state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    glwin->DrawPixels(origin[0], origin[1], origin[0] + w - 1, origin[1] + h - 1, 4, VTK_FLOAT,
-      this->Image.data());
-  }
-  else
+  if (!glwin)
   {
     vtkErrorMacro("vtkCompositionNetworkVolumeMapper needs an OpenGL render window.");
+    return;
   }
+
+  // The covered rectangle, as 8-bit premultiplied RGBA (the framebuffer's
+  // precision), rounded.
+  int x0 = w, x1 = -1, y0 = h, y1 = -1;
+  for (int j = 0; j < h; ++j)
+  {
+    const float* row = &this->Image[4 * static_cast<size_t>(j) * w];
+    for (int i = 0; i < w; ++i)
+    {
+      if (row[4 * i + 3] > 0.0f)
+      {
+        x0 = std::min(x0, i);
+        x1 = std::max(x1, i);
+        y0 = std::min(y0, j);
+        y1 = std::max(y1, j);
+      }
+    }
+  }
+  if (x1 < x0)
+  {
+    return;  // nothing covered
+  }
+  const int cw = x1 - x0 + 1, ch = y1 - y0 + 1;
+  this->Bytes.resize(4 * static_cast<size_t>(cw) * ch);
+  for (int j = 0; j < ch; ++j)
+  {
+    const float* src = &this->Image[4 * (static_cast<size_t>(j + y0) * w + x0)];
+    unsigned char* dst = &this->Bytes[4 * static_cast<size_t>(j) * cw];
+    for (int k = 0; k < 4 * cw; ++k)
+    {
+      const float v = src[k] * 255.0f + 0.5f;
+      dst[k] = static_cast<unsigned char>(v >= 255.0f ? 255.0f : (v > 0.0f ? v : 0.0f));
+    }
+  }
+
+  // Premultiplied "over": C = C_volume + (1 - A_volume) C_framebuffer.
+  vtkOpenGLState* state = glwin->GetState();
+  vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
+  vtkOpenGLState::ScopedglDepthMask depthMask(state);
+  state->vtkglEnable(GL_BLEND);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDepthMask(GL_FALSE);
+  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glwin->DrawPixels(origin[0] + x0, origin[1] + y0, origin[0] + x1, origin[1] + y1, 4,
+    VTK_UNSIGNED_CHAR, this->Bytes.data());
 }
 
 void vtkCompositionNetworkVolumeMapper::ReleaseGraphicsResources(vtkWindow*) {}

@@ -79,6 +79,7 @@ private:
   std::unique_ptr<tetflow::VolumeRenderEngine> Engine;
   vtkTetrahedralMeshPreprocessor* Preprocessor;
   std::vector<float> Image, Depth;
+  std::vector<unsigned char> Bytes;
   std::string SortNameCache, ArrayKey;
 
   vtkCompositionNetworkVolumeMapper(const vtkCompositionNetworkVolumeMapper&) = delete;

@@ -6,7 +6,8 @@ set(tetflow_python_files
   cli.py
   demo.py
   io.py
-  scene.py)
+  scene.py
+  bench.py)
 foreach (file IN LISTS tetflow_python_files)
   configure_file("tetflow/${file}"
     "${CMAKE_BINARY_DIR}/${tetflow_python_destination}/tetflow/${file}" COPYONLY)

@@ -272,7 +272,8 @@ def build_parser():
     r.add_argument("--mpi", action="store_true")
     r.add_argument("--background", type=parse_background, default=[0.0, 0.0, 0.0])
     b = sub.add_parser("bench", help="time TetFlow against VTK's mappers in one process")
-    b.add_argument("inputs", nargs="*", help="datasets (default: the shared benchmark set)")
+    b.add_argument("inputs", nargs="*",
+                   help="spx, bluntfin, post, comb, demo or files (default: spx bluntfin post)")
     b.add_argument("--size", default="512x512")
     b.add_argument("--frames", type=int, default=3)
     b.add_argument("--mappers", default="tetflow,raycast,projected,zsweep")
@@ -296,7 +297,8 @@ def main(argv=None):
         if args.command == "render":
             return cmd_render(args)
         if args.command == "bench":
-            raise TetFlowError("bench: the side-by-side benchmark is not implemented yet")
+            from .bench import cmd_bench
+            return cmd_bench(args)
         raise TetFlowError("unknown command %s" % args.command)
     except TetFlowError as e:
         sys.stderr.write("tetflow: error: %s\n" % str(e).replace("\n", " "))

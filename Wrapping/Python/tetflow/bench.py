@@ -1,0 +1,170 @@
+"""tetflow bench: TetFlow against VTK's unstructured-grid mappers, in one
+process, on the same meshes, transfer function, views and window size.
+
+Each mapper renders a warm-up frame (building its view-independent caches,
+not timed), then --frames frames, each from a new view (the camera turns
+by 360/frames degrees), timed around vtkRenderWindow::Render.  Reported:
+seconds per frame, the ratio of each VTK mapper's time to TetFlow's,
+tetrahedra per second, and TetFlow's fragments per tetrahedron.
+"""
+
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+from .io import TetFlowError, read_dataset, run
+
+NAMED = {
+    "spx": ("spx/spx.off", None, "Scalar"),
+    "bluntfin": ("plot3d/bluntfinxyz.bin", "plot3d/bluntfinq.bin", "Density"),
+    "post": ("plot3d/postxyz.bin", "plot3d/postq.bin", "StagnationEnergy"),
+    "comb": ("plot3d/combxyz.bin", "plot3d/combq.bin", "Density"),
+}
+DEFAULT = ["spx", "bluntfin", "post"]
+MAPPERS = ("tetflow", "raycast", "projected", "zsweep")
+
+
+def data_dir():
+    candidates = [os.environ.get("TETFLOW_DATA"), os.path.join(os.getcwd(), "..", "shared", "data"),
+                  os.path.join(os.getcwd(), "shared", "data")]
+    for c in candidates:
+        if c and os.path.isdir(c):
+            return c
+    raise TetFlowError("the shared datasets were not found: set TETFLOW_DATA to the data directory")
+
+
+def load(name):
+    """(label, tetrahedra) of a named dataset, 'demo', or a file."""
+    import tetflow
+    from .cli import select_array
+    if name == "demo":
+        from .demo import make_demo
+        data, array = make_demo(), "Density"
+    elif name in NAMED:
+        path, q, array = NAMED[name]
+        root = data_dir()
+        data = read_dataset(os.path.join(root, path), q=os.path.join(root, q) if q else None)
+    else:
+        data = read_dataset(name)
+        array = None
+    assoc, array = select_array(data, array)
+    pre = tetflow.vtkTetrahedralMeshPreprocessor()
+    pre.SetInputData(data)
+    pre.SetInputArrayToProcess(0, 0, 0, assoc, array)
+    run(pre, name)
+    return os.path.basename(name), pre.GetOutput()
+
+
+def make_mapper(kind, tets):
+    import vtk
+    import tetflow
+    if kind == "tetflow":
+        m = tetflow.vtkCompositionNetworkVolumeMapper()
+    elif kind == "raycast":
+        m = vtk.vtkUnstructuredGridVolumeRayCastMapper()
+        m.SetRayIntegrator(vtk.vtkUnstructuredGridLinearRayIntegrator())
+        m.AutoAdjustSampleDistancesOff()
+        m.SetImageSampleDistance(1.0)
+    elif kind == "projected":
+        m = vtk.vtkProjectedTetrahedraMapper()
+    elif kind == "zsweep":
+        m = vtk.vtkUnstructuredGridVolumeZSweepMapper()
+        m.AutoAdjustSampleDistancesOff()
+        m.SetImageSampleDistance(1.0)
+    else:
+        raise TetFlowError("unknown mapper '%s' (choose from %s)" % (kind, ", ".join(MAPPERS)))
+    m.SetInputData(tets)
+    return m
+
+
+def time_mapper(kind, tets, prop, size, frames):
+    import vtk
+    mapper = make_mapper(kind, tets)
+    vol = vtk.vtkVolume()
+    vol.SetMapper(mapper)
+    vol.SetProperty(prop)
+    ren = vtk.vtkRenderer()
+    ren.AddVolume(vol)
+    win = vtk.vtkRenderWindow()
+    win.SetOffScreenRendering(1)
+    win.SetSize(*size)
+    win.AddRenderer(ren)
+    ren.ResetCamera()
+    cam = ren.GetActiveCamera()
+    cam.Azimuth(30)
+    cam.Elevation(20)
+    cam.OrthogonalizeViewUp()
+    cam.Zoom(1.3)
+    ren.ResetCameraClippingRange()
+    win.Render()  # warm-up: caches, not timed
+    times, fragments = [], 0
+    for _ in range(frames):
+        cam.Azimuth(360.0 / frames)
+        ren.ResetCameraClippingRange()
+        t0 = time.perf_counter()
+        win.Render()
+        times.append(time.perf_counter() - t0)
+        if kind == "tetflow":
+            fragments += mapper.GetNumberOfFragments()
+    win.Finalize()
+    times.sort()
+    result = {"seconds_per_frame": sum(times) / len(times), "median_seconds": times[len(times) // 2],
+              "frames": frames}
+    if kind == "tetflow":
+        result["fragments_per_tet"] = fragments / frames / max(1, tets.GetNumberOfCells())
+    return result
+
+
+def cmd_bench(args):
+    if not os.environ.get("DISPLAY") and not os.environ.get("TETFLOW_BENCH_NO_XVFB"):
+        # Debian's VTK renders through X only: run ourselves inside Xvfb.
+        if not shutil.which("xvfb-run"):
+            raise TetFlowError("bench needs an X display (or xvfb-run) for VTK's mappers")
+        env = dict(os.environ, TETFLOW_BENCH_NO_XVFB="1")
+        cmd = ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24 -noreset", sys.executable, "-m", "tetflow.cli"]
+        return subprocess.call(cmd + sys.argv[1:], env=env)
+    import vtk
+    from .scene import make_property
+    if args.frames < 1 or args.frames > 1000:
+        raise TetFlowError("--frames must be between 1 and 1000, not %d" % args.frames)
+    kinds = [k.strip() for k in args.mappers.split(",") if k.strip()]
+    for k in kinds:
+        if k not in MAPPERS:
+            raise TetFlowError("unknown mapper '%s' (choose from %s)" % (k, ", ".join(MAPPERS)))
+    results = []
+    for name in (args.inputs or DEFAULT):
+        label, tets = load(name)
+        arr = tets.GetPointData().GetScalars() or tets.GetCellData().GetScalars()
+        b = tets.GetBounds()
+        diag = math.sqrt((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) or 1.0
+        prop = make_property(arr.GetRange(), None, None, diag / 10.0)
+        n = tets.GetNumberOfCells()
+        row = {"dataset": label, "tetrahedra": n, "size": list(args.size), "mappers": {}}
+        for kind in kinds:
+            r = time_mapper(kind, tets, prop, args.size, args.frames)
+            r["tets_per_second"] = n / r["seconds_per_frame"]
+            row["mappers"][kind] = r
+        base = row["mappers"].get("tetflow")
+        if base:
+            for kind, r in row["mappers"].items():
+                r["time_vs_tetflow"] = r["seconds_per_frame"] / base["seconds_per_frame"]
+        results.append(row)
+        print_row(row)
+    if args.json:
+        from .cli import write_json
+        write_json(args.json, {"results": results})
+    return 0
+
+
+def print_row(row):
+    print("%s: %d tetrahedra at %dx%d" % (row["dataset"], row["tetrahedra"], row["size"][0], row["size"][1]))
+    print("  %-10s %12s %14s %16s %10s" % ("mapper", "s/frame", "x TetFlow time", "tets/s", "frags/tet"))
+    for kind, r in row["mappers"].items():
+        print("  %-10s %12.4f %14.2f %16.0f %10s" % (
+            kind, r["seconds_per_frame"], r.get("time_vs_tetflow", float("nan")), r["tets_per_second"],
+            "%.1f" % r["fragments_per_tet"] if "fragments_per_tet" in r else "-"))
+    sys.stdout.flush()
