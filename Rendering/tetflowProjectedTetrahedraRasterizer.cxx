@@ -31,11 +31,12 @@ inline double Orient(const Vec2& a, const Vec2& b, const Vec2& c)
   return (b.X - a.X) * (c.Y - a.Y) - (b.Y - a.Y) * (c.X - a.X);
 }
 
-// Affine function of the pixel indices: f(i, j) = C + X i + Y j.
+// Affine function of the pixel indices: f(i, j) = C + X i + Y j, summed
+// row part first so that the compiler hoists it out of the span loops.
 struct Affine
 {
   double C, X, Y;
-  double operator()(double i, double j) const { return C + X * i + Y * j; }
+  double operator()(double i, double j) const { return (C + Y * j) + X * i; }
 };
 
 // The view: pixel (i, j)'s ray is o(i, j) + t d(i, j), t in [0, 1] from the

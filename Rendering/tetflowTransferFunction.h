@@ -125,7 +125,20 @@ inline void TransferFunction::IntegrateSegment(double sf, double sb, double leng
       std::copy(node, node + 4, front);
       u0 = u1;
     }
-    this->ValueIn(k - 1, sb, back);
+    if (u0 == 0.0)
+    {
+      // No node crossed: the back value is on the front's line.
+      const float dsf = static_cast<float>(ds);
+      const bool inside = k - 1 >= 0 && k - 1 < n - 1;
+      for (int c = 0; c < 4; ++c)
+      {
+        back[c] = inside ? front[c] + dsf * this->Slope[4 * (k - 1) + c] : front[c];
+      }
+    }
+    else
+    {
+      this->ValueIn(k - 1, sb, back);
+    }
   }
   else
   {
