@@ -22,6 +22,7 @@ tetflow_python_test(Python.AccuracyCombustion TestAccuracyVsRayCaster.py comb)
 tetflow_python_test(Python.AccuracyOxygenPost TestAccuracyVsRayCaster.py post)
 tetflow_python_test(Python.AccuracyIronProtein TestAccuracyVsRayCaster.py ironprot)
 tetflow_python_test(Python.MapperBaseline TestMapperBaseline.py)
+tetflow_python_test(Python.NearPlaneAndCells TestNearPlaneAndCells.py)
 
 # C++ unit test of the header-only ray-segment kernels.
 add_executable(TestRaySegmentIntegral Cxx/TestRaySegmentIntegral.cxx)

@@ -60,6 +60,7 @@ with tempfile.TemporaryDirectory() as tmp:
     bad("output in a missing directory", "render", "demo", "-o", os.path.join(tmp, "no", "dir.png"))
     bad("PLOT3D without --q", "render", os.path.join(DATA, "plot3d", "bluntfinxyz.bin"), "-o", out)
     bad("no command")
+    bad("a mesh without any array", "render", os.path.join(DATA, "vtkdata_small", "a_grid.vtk"), "-o", out)
 
     # A mesh with a NaN scalar: the tetrahedra touching it are dropped (transparent).
     nan_mesh = write("nan.off", "5\n2\n0 0 0 1\n1 0 0 1\n0 1 0 1\n0 0 1 nan\n1 1 1 1\n0 1 2 3\n1 2 4 0\n")
@@ -77,3 +78,16 @@ with tempfile.TemporaryDirectory() as tmp:
     check(stats["tetrahedra"] == 12936, "report: 12,936 tetrahedra")
     check(abs(sum(stats["class_percent"].values()) - 100.0) < 0.1, "report: class percentages add up")
     check(stats["fragments"] > 0 and stats["triangles_per_tet"] >= 3.0, "report: fragments and triangles per tet")
+
+    # Every reader the command chooses by extension, on the shared small meshes.
+    small = os.path.join(DATA, "vtkdata_small")
+    for name, extra in (("disk_out_ref.ex2", ["--array", "Temp"]), ("box-noglom.ex2", []),
+                        ("Tetrahedron.vtu", []), ("tetraMesh.vtk", []), ("post.vtk", []),
+                        ("CylinderLinear.vtk", [])):
+        rc, so, se = tetflow("render", os.path.join(small, name), "-o", out, "--report", report,
+                             "--size", "96x96", *extra)
+        ok = rc == 0 and os.path.exists(out)
+        check(ok, "%s renders (%s)" % (name, se.strip()))
+        if ok:
+            check(json.load(open(report))["tetrahedra"] > 0, "%s: tetrahedra in the report" % name)
+            os.unlink(out)

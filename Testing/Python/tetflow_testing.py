@@ -157,8 +157,9 @@ def ray_caster_camera(camera, width, height):
     return c
 
 
-def tetflow_image(tets, prop, camera, width, height, sort=0):
+def tetflow_image(tets, prop, camera, width, height, sort=0, reset_clipping=True):
     f = tetflow.vtkCompositionNetworkImageFilter()
+    f.SetResetClippingRange(reset_clipping)
     f.SetInputData(tets)
     f.SetCamera(camera)
     f.SetVolumeProperty(prop)
