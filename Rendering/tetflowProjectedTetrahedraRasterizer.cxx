@@ -579,6 +579,10 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
     }
   });
   stats.ProjectSeconds = Now() - t0;
+  if (this->Progress)
+  {
+    this->Progress(0.1);
+  }
 
   // Step II: visibility sort.
   t0 = Now();
@@ -586,6 +590,10 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
   sort->ComputeOrder(mesh, view, this->Order);
   stats.CycleBreaks = sort->GetNumberOfCycleBreaks();
   stats.SortSeconds = Now() - t0;
+  if (this->Progress)
+  {
+    this->Progress(0.3);
+  }
 
   // Bin the order into tiles.
   t0 = Now();
@@ -731,6 +739,10 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
   }
   stats.RenderedTetrahedra = rendered;
   stats.BinSeconds = Now() - t0;
+  if (this->Progress)
+  {
+    this->Progress(0.4);
+  }
 
   // Steps III-VI, tiles in parallel.
   t0 = Now();
@@ -764,6 +776,10 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
   }
   stats.RasterSeconds = Now() - t0;
   stats.TotalSeconds = Now() - start;
+  if (this->Progress)
+  {
+    this->Progress(1.0);
+  }
   return true;
 }
 

@@ -24,6 +24,7 @@
 #include "vtkTetFlowVisibilitySort.h"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,8 @@ public:
     float* rgba, FrameStatistics& stats, std::string& error);
 
   int TileSize = 32;
+  /** Called on the calling thread between stages, with the fraction done. */
+  std::function<void(double)> Progress;
 
 private:
   // Per-frame buffers, kept between frames to avoid allocation.

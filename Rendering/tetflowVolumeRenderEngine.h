@@ -12,6 +12,7 @@
 
 #include "vtkSmartPointer.h"
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -48,6 +49,8 @@ public:
   FrameStatistics Stats;
   std::string SortReason;  // why the automatic choice was made
   const PreparedMesh& Mesh() const { return *this->Prepared; }
+  /** Progress of a frame, 0..1, reported between its stages. */
+  void SetProgress(std::function<void(double)> progress) { this->Rasterizer.Progress = progress; }
 
 private:
   std::unique_ptr<PreparedMesh> Prepared;

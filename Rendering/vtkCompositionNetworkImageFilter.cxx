@@ -233,8 +233,12 @@ int vtkCompositionNetworkImageFilter::RequestData(
   rgba->SetNumberOfComponents(4);
   rgba->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
   this->Engine->Method = static_cast<tetflow::SortMethod>(this->SortMethod);
-  if (!this->Engine->Render(this->VolumeProperty, camera, this->ModelMatrix, w, h, nullptr,
-        rgba->GetPointer(0), error))
+  this->UpdateProgress(0.3);
+  this->Engine->SetProgress([this](double p) { this->UpdateProgress(0.3 + 0.7 * p); });
+  const bool rendered = this->Engine->Render(this->VolumeProperty, camera, this->ModelMatrix, w, h, nullptr,
+        rgba->GetPointer(0), error);
+  this->Engine->SetProgress(nullptr);
+  if (!rendered)
   {
     vtkErrorMacro("Rendering failed: " << error);
     return 0;

@@ -32,12 +32,17 @@ class Progress:
             return
         from vtkmodules.vtkCommonCore import vtkCommand
 
+        done = [False]
+
         def show(obj, event):
             p = obj.GetProgress()
+            if done[0]:
+                return
             bar = "#" * int(p * 30)
             sys.stderr.write("\r%-12s [%-30s] %3d%%" % (label, bar, int(p * 100)))
             if p >= 1.0:
                 sys.stderr.write("\n")
+                done[0] = True
             sys.stderr.flush()
         algorithm.AddObserver(vtkCommand.ProgressEvent, show)
 
