@@ -6,6 +6,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkSMPTools.h"
 
+#include <algorithm>
 #include <functional>
 #include <queue>
 
@@ -28,42 +29,46 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
     {
       const int32_t* v = &mesh.Tets[4 * t];
       int32_t front = 0;
-      uint8_t behind = 0;
+      uint8_t behind = 0, inFront = 0;
       for (int k = 0; k < 4; ++k)
       {
         if (nb[4 * t + k] < 0)
         {
           continue;
         }
-        const double* a = &mesh.Points[3 * v[(k + 1) % 4]];
-        const double* b = &mesh.Points[3 * v[(k + 2) % 4]];
-        const double* c = &mesh.Points[3 * v[(k + 3) % 4]];
+        // The face's plane from its vertices in ascending id order, so that
+        // both tetrahedra sharing it evaluate the eye's side bit for bit
+        // alike (no spurious two-cycles from rounding); each then orients it
+        // by its own opposite vertex, which is far from the plane.
+        int32_t f[3] = { v[(k + 1) % 4], v[(k + 2) % 4], v[(k + 3) % 4] };
+        std::sort(f, f + 3);
+        const double* a = &mesh.Points[3 * f[0]];
+        const double* b = &mesh.Points[3 * f[1]];
+        const double* c = &mesh.Points[3 * f[2]];
         const double* o = &mesh.Points[3 * v[k]];
         const double ab[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
         const double ac[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-        double nrm[3] = { ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2],
+        const double nrm[3] = { ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2],
           ab[0] * ac[1] - ab[1] * ac[0] };
-        // Outward: away from the opposite vertex.
-        if (nrm[0] * (o[0] - a[0]) + nrm[1] * (o[1] - a[1]) + nrm[2] * (o[2] - a[2]) > 0.0)
-        {
-          nrm[0] = -nrm[0];
-          nrm[1] = -nrm[1];
-          nrm[2] = -nrm[2];
-        }
-        double side;
+        const double opposite =
+          nrm[0] * (o[0] - a[0]) + nrm[1] * (o[1] - a[1]) + nrm[2] * (o[2] - a[2]);
+        double eyeSide;
         if (view.Parallel)
         {
-          side = -(nrm[0] * view.Direction[0] + nrm[1] * view.Direction[1] +
+          eyeSide = -(nrm[0] * view.Direction[0] + nrm[1] * view.Direction[1] +
             nrm[2] * view.Direction[2]);
         }
         else
         {
-          side = nrm[0] * (view.Eye[0] - a[0]) + nrm[1] * (view.Eye[1] - a[1]) +
+          eyeSide = nrm[0] * (view.Eye[0] - a[0]) + nrm[1] * (view.Eye[1] - a[1]) +
             nrm[2] * (view.Eye[2] - a[2]);
         }
+        // > 0: the eye is on the outer side of this face of t.
+        const double side = opposite > 0.0 ? -eyeSide : (opposite < 0.0 ? eyeSide : 0.0);
         if (side > 0.0)
         {
           ++front;
+          inFront |= static_cast<uint8_t>(1u << k);
         }
         else if (side < 0.0)
         {
@@ -71,7 +76,7 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
         }
       }
       this->InDegree[t] = front;
-      this->Behind[t] = behind;
+      this->Behind[t] = static_cast<uint8_t>(behind | (inFront << 4));
     }
   });
 
@@ -106,18 +111,66 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
     }
     if (t < 0)
     {
-      // A cycle: force the nearest remaining cell.
+      // No cell is ready: the remaining cells wait on a cycle.  Walk back
+      // from the nearest waiting cell along not-yet-emitted cells in front
+      // of it until a cell repeats: that closes a cycle.  Force out the
+      // cycle's nearest cell, so that only a relation inside the cycle is
+      // broken.
       if (!haveByKey)
       {
         tetflow::RadixSortByKey(this->Keys, this->ByKey);
         haveByKey = true;
+        this->Visit.assign(n, 0);
       }
       while (done[this->ByKey[cursor]])
       {
         ++cursor;
       }
-      t = this->ByKey[cursor];
       ++this->NumberOfCycleBreaks;
+      const int32_t stamp = static_cast<int32_t>(this->NumberOfCycleBreaks);
+      int32_t c = this->ByKey[cursor];
+      while (this->Visit[c] != stamp)
+      {
+        this->Visit[c] = stamp;
+        int32_t next = -1;
+        for (int k = 0; k < 4 && next < 0; ++k)
+        {
+          const int32_t u = nb[4 * c + k];
+          if ((this->Behind[c] & (1u << (4 + k))) && !done[u])
+          {
+            next = u;
+          }
+        }
+        if (next < 0)
+        {
+          break;  // cannot happen while c waits; guard against it anyway
+        }
+        c = next;
+      }
+      // c is on the cycle: go round it once, keeping the nearest cell.
+      t = c;
+      int32_t d = c;
+      for (vtkIdType guard = 0; guard < n; ++guard)
+      {
+        int32_t next = -1;
+        for (int k = 0; k < 4 && next < 0; ++k)
+        {
+          const int32_t u = nb[4 * d + k];
+          if ((this->Behind[d] & (1u << (4 + k))) && !done[u] && this->Visit[u] == stamp)
+          {
+            next = u;
+          }
+        }
+        if (next < 0 || next == c)
+        {
+          break;
+        }
+        d = next;
+        if (this->Keys[d] < this->Keys[t])
+        {
+          t = d;
+        }
+      }
     }
     done[t] = 1;
     frontToBack.push_back(t);

@@ -15,8 +15,11 @@
  * the order degrades gracefully where adjacency says nothing.
  *
  * Cycles (possible in non-Delaunay meshes for some views) are detected:
- * when no cell is ready but cells remain, the remaining cell nearest by
- * power distance is forced out, and NumberOfCycleBreaks counts how often.
+ * when no cell is ready but cells remain, a cycle is found by walking back
+ * from the nearest waiting cell through the cells in front of it, and the
+ * cycle's nearest cell is forced out (only a relation inside the cycle is
+ * broken; a true cycle has no exact cell order).  NumberOfCycleBreaks
+ * counts how often.
  * O(n log n) per frame.
  */
 
@@ -42,9 +45,10 @@ protected:
 
 private:
   std::vector<float> Keys;
-  std::vector<uint8_t> Behind;   // 4 bits per tet: neighbour k is behind
+  std::vector<uint8_t> Behind;   // bit k: neighbour k is behind; bit 4 + k: it is in front
   std::vector<int32_t> InDegree;
   std::vector<int32_t> ByKey;
+  std::vector<int32_t> Visit;
 
   vtkTopologicalVisibilitySort(const vtkTopologicalVisibilitySort&) = delete;
   void operator=(const vtkTopologicalVisibilitySort&) = delete;

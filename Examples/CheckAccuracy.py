@@ -1,0 +1,68 @@
+#!/usr/bin/python3
+"""Accuracy on views and transfer functions that the tests do not contain.
+
+Random views (azimuth, elevation, zoom, parallel or perspective) and random
+transfer functions (3-7 shared colour/opacity nodes in RGB, random unit
+distance) on the shared datasets, each checked as the accuracy test does:
+against VTK's ray caster, with the brute-force reference deciding where they
+disagree.  The seed defaults to the clock, so each run is new; it is
+printed so that a failure can be replayed.
+
+    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" /usr/bin/python3 Examples/CheckAccuracy.py [--seed N] [--cases N]
+"""
+import argparse
+import os
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Testing", "Python"))
+from tetflow_testing import (BruteForceReference, dataset, diagonal, errors, pixel_rays, property_for,  # noqa: E402
+                             quantize_like_vtk, ray_caster_camera, raycast_reference, tetflow_image,
+                             tetrahedralize, view_camera)
+
+parser = argparse.ArgumentParser()
+parser.add_argument("--seed", type=int, default=int(time.time()))
+parser.add_argument("--cases", type=int, default=5)
+parser.add_argument("--datasets", default="spx,bluntfin,comb,post,ironprot")
+args = parser.parse_args()
+rng = np.random.default_rng(args.seed)
+print("seed", args.seed)
+W = H = 512
+failures = 0
+meshes = {}
+for case in range(args.cases):
+    name = rng.choice(args.datasets.split(","))
+    if name not in meshes:
+        meshes[name] = tetrahedralize(*dataset(name))
+    tets = meshes[name]
+    lo, hi = tets.GetPointData().GetScalars().GetRange()
+    nodes = int(rng.integers(3, 8))
+    prop = property_for((lo, hi), diagonal(tets) / float(rng.uniform(3, 30)),
+                        opacities=list(rng.uniform(0, 1, nodes)), colors=[tuple(c) for c in rng.uniform(0, 1, (nodes, 3))])
+    az, el, zoom = float(rng.uniform(-180, 180)), float(rng.uniform(-80, 80)), float(rng.uniform(0.8, 2.0))
+    parallel = bool(rng.random() < 0.3)
+    cam = view_camera(tets, az, el, zoom, parallel)
+    ref = raycast_reference(tets, prop, cam, W, H).astype(float)
+    shifted = ray_caster_camera(cam, W, H)
+    rgba, _ = tetflow_image(tets, prop, shifted, W, H)
+    ours = quantize_like_vtk(rgba)
+    raw = errors(ours, ref)
+    brute = BruteForceReference(tets, prop)
+    brute.set_view(shifted, W, H)
+    ray = pixel_rays(shifted, W, H)
+    adjudicated = ref.copy()
+    worst = 0.0
+    for (j, i) in np.argwhere(np.abs(ours - ref).max(axis=2) > 2):
+        exact = brute.pixel(*ray(i, j), i=i, j=j)
+        worst = max(worst, float(np.abs(exact - rgba[j, i]).max()))
+        adjudicated[j, i] = np.clip(np.floor(exact[:3] * 255.0), 0, 255)
+    rmse, p999 = errors(ours, adjudicated)
+    ok = rmse <= 0.002 and p999 <= 0.02 and worst <= 1e-4
+    failures += not ok
+    print("%-8s az %7.1f el %6.1f zoom %.2f %s nodes %d: vs ray caster RMSE %.5f p99.9 %.5f; "
+          "adjudicated RMSE %.5f p99.9 %.5f; max |TetFlow - brute| %.1e  %s" % (
+              name, az, el, zoom, "parallel   " if parallel else "perspective", nodes, raw[0], raw[1], rmse, p999,
+              worst, "ok" if ok else "FAILED"))
+sys.exit(1 if failures else 0)
