@@ -23,6 +23,7 @@ tetflow_python_test(Python.AccuracyOxygenPost TestAccuracyVsRayCaster.py post)
 tetflow_python_test(Python.AccuracyIronProtein TestAccuracyVsRayCaster.py ironprot)
 tetflow_python_test(Python.MapperBaseline TestMapperBaseline.py)
 tetflow_python_test(Python.NearPlaneAndCells TestNearPlaneAndCells.py)
+tetflow_python_test(Python.SortCycles TestSortCycles.py)
 
 # C++ unit test of the header-only ray-segment kernels.
 add_executable(TestRaySegmentIntegral Cxx/TestRaySegmentIntegral.cxx)
