@@ -115,24 +115,30 @@ inline double Erfcx(double x)
 
 /** Mean transmittance Psi over a segment with optical depths a (front
  *  density times length) and b (back), see the comment above. */
+/** Psi of a thin segment (a, b <= 0.1): sum_n (-1)^n/n! int_0^1 g^n with
+ *  g = a u + k u^2, k = (b - a)/2, to n = 5 (remainder below 0.1^6/720). */
+inline double ThinMeanTransmittance(double a, double b)
+{
+  const double k = 0.5 * (b - a);
+  // (Multiplications by constant reciprocals: divisions are far slower.)
+  const double a2 = a * a, k2 = k * k;
+  const double g1 = a * 0.5 + k * (1.0 / 3);
+  const double g2 = a2 * (1.0 / 3) + a * k * 0.5 + k2 * 0.2;
+  const double g3 = a2 * a * 0.25 + a2 * k * 0.6 + a * k2 * 0.5 + k2 * k * (1.0 / 7);
+  const double g4 = a2 * a2 * 0.2 + a2 * a * k * (2.0 / 3) + a2 * k2 * (6.0 / 7) + a * k2 * k * 0.5 +
+    k2 * k2 * (1.0 / 9);
+  const double g5 = a2 * a2 * a * (1.0 / 6) + a2 * a2 * k * (5.0 / 7) + a2 * a * k2 * 1.25 +
+    a2 * k2 * k * (10.0 / 9) + a * k2 * k2 * 0.5 + k2 * k2 * k * (1.0 / 11);
+  return 1.0 - g1 + g2 * 0.5 - g3 * (1.0 / 6) + g4 * (1.0 / 24) - g5 * (1.0 / 120);
+}
+
 inline double MeanTransmittance(double a, double b, double zeta)
 {
   const double k = 0.5 * (b - a);
   const double m = 0.5 * (a + b);
   if (a <= 0.1 && b <= 0.1)
   {
-    // Thin segments (most of them): Psi = sum_n (-1)^n/n! int_0^1 g^n,
-    // g = a u + k u^2 <= 0.1, to n = 5 (remainder below 0.1^6/720 = 1.4e-9).
-    // (Multiplications by constant reciprocals: divisions are far slower.)
-    const double a2 = a * a, k2 = k * k;
-    const double g1 = a * 0.5 + k * (1.0 / 3);
-    const double g2 = a2 * (1.0 / 3) + a * k * 0.5 + k2 * 0.2;
-    const double g3 = a2 * a * 0.25 + a2 * k * 0.6 + a * k2 * 0.5 + k2 * k * (1.0 / 7);
-    const double g4 = a2 * a2 * 0.2 + a2 * a * k * (2.0 / 3) + a2 * k2 * (6.0 / 7) + a * k2 * k * 0.5 +
-      k2 * k2 * (1.0 / 9);
-    const double g5 = a2 * a2 * a * (1.0 / 6) + a2 * a2 * k * (5.0 / 7) + a2 * a * k2 * 1.25 +
-      a2 * k2 * k * (10.0 / 9) + a * k2 * k2 * 0.5 + k2 * k2 * k * (1.0 / 11);
-    return 1.0 - g1 + g2 * 0.5 - g3 * (1.0 / 6) + g4 * (1.0 / 24) - g5 * (1.0 / 120);
+    return ThinMeanTransmittance(a, b);
   }
   if (a <= 2.0 && b <= 2.0)
   {
