@@ -38,19 +38,24 @@ namespace tetflow
 {
 
 /** exp(x) for x <= 0 to a relative 1e-8: x log2(e) = k + f with k an
- *  integer and |f| <= 1/2, e^{f ln 2} by its Taylor series to the 7th power
- *  (remainder below 5e-9), 2^k put straight into the exponent bits. */
+ *  integer (rounded by the 1.5 * 2^52 trick: no call) and |f| <= 1/2,
+ *  e^{f ln 2} by its Taylor series to the 7th power (remainder below 5e-9)
+ *  evaluated in Estrin's scheme (a dependency chain of 4, not 14), and 2^k
+ *  put straight into the exponent bits. */
 inline double FastExp(double x)
 {
   if (x < -700.0)
   {
     return 0.0;
   }
+  constexpr double round = 6755399441055744.0;  // 1.5 * 2^52
   const double t = x * 1.4426950408889634;
-  const double k = std::nearbyint(t);
+  const double k = (t + round) - round;
   const double y = (t - k) * 0.6931471805599453;
-  const double p = 1.0 +
-    y * (1.0 + y * (0.5 + y * (1.0 / 6 + y * (1.0 / 24 + y * (1.0 / 120 + y * (1.0 / 720 + y * (1.0 / 5040)))))));
+  const double y2 = y * y, y4 = y2 * y2;
+  const double p01 = 1.0 + y, p23 = 0.5 + y * (1.0 / 6), p45 = 1.0 / 24 + y * (1.0 / 120),
+               p67 = 1.0 / 720 + y * (1.0 / 5040);
+  const double p = (p01 + y2 * p23) + y4 * (p45 + y2 * p67);
   const int64_t bits = (static_cast<int64_t>(k) + 1023) << 52;
   double scale;
   std::memcpy(&scale, &bits, sizeof(scale));
