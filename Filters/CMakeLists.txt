@@ -1,4 +1,5 @@
 set(classes
+  vtkObjectSpacePartitioner
   vtkOFFTetrahedraReader
   vtkTetGenMeshReader
   vtkTetrahedralMeshPreprocessor)

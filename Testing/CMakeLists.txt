@@ -24,6 +24,7 @@ tetflow_python_test(Python.AccuracyIronProtein TestAccuracyVsRayCaster.py ironpr
 tetflow_python_test(Python.MapperBaseline TestMapperBaseline.py)
 tetflow_python_test(Python.NearPlaneAndCells TestNearPlaneAndCells.py)
 tetflow_python_test(Python.SortCycles TestSortCycles.py)
+tetflow_python_test(Python.Partition TestPartition.py)
 
 # C++ unit test of the header-only ray-segment kernels.
 add_executable(TestRaySegmentIntegral Cxx/TestRaySegmentIntegral.cxx)

@@ -1,0 +1,462 @@
+#include "vtkObjectSpacePartitioner.h"
+
+#include "vtkCell.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataSet.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkGenericCell.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkIntArray.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPointSet.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+vtkStandardNewMacro(vtkObjectSpacePartitioner);
+
+namespace
+{
+double TriangleArea(const double a[3], const double b[3], const double c[3])
+{
+  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
+  return 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+}
+
+struct Partition
+{
+  const std::vector<double>* Costs;
+  const std::vector<double>* CellBoxes;
+  bool Fractional = false;  // a replicated cell costs a region its share inside it
+  std::vector<double> Boxes;
+
+  // Splits the cells that overlap `box` among `regions` boards.  The cut
+  // balances the cost per board of the two sides, each counting the cells
+  // that straddle the cut (they are replicated into both).
+  void KdTree(const std::vector<vtkIdType>& cells, const double box[6], int regions)
+  {
+    if (regions == 1)
+    {
+      this->Boxes.insert(this->Boxes.end(), box, box + 6);
+      return;
+    }
+    int axis = 0;
+    for (int d = 1; d < 3; ++d)
+    {
+      if (box[2 * d + 1] - box[2 * d] > box[2 * axis + 1] - box[2 * axis])
+      {
+        axis = d;
+      }
+    }
+    const int left = regions / 2, right = regions - left;
+    const double cut = this->BalancedCut(cells, box, axis, left, right);
+    double lo[6], hi[6];
+    std::copy(box, box + 6, lo);
+    std::copy(box, box + 6, hi);
+    lo[2 * axis + 1] = cut;
+    hi[2 * axis] = cut;
+    std::vector<vtkIdType> below, above;
+    for (vtkIdType c : cells)
+    {
+      const double* b = &(*this->CellBoxes)[6 * c];
+      if (b[2 * axis] < cut)
+      {
+        below.push_back(c);
+      }
+      if (b[2 * axis + 1] > cut)
+      {
+        above.push_back(c);
+      }
+    }
+    this->KdTree(below, lo, left);
+    this->KdTree(above, hi, right);
+  }
+
+  // The cut x that makes cost(cells starting below x) / left equal to
+  // cost(cells ending above x) / right: bisection over x, both sums from
+  // sorted extents and prefix sums.
+  double BalancedCut(const std::vector<vtkIdType>& cells, const double box[6], int axis, int left,
+    int right) const
+  {
+    const double x0 = box[2 * axis], x1 = box[2 * axis + 1];
+    if (cells.empty())
+    {
+      return x0 + (x1 - x0) * left / (left + right);
+    }
+    if (this->Fractional)
+    {
+      // Each cell weighs its cost times the part of its box inside this
+      // node's box, split by the part of that clipped extent on each side.
+      std::vector<double> weight(cells.size()), from(cells.size()), to(cells.size());
+      for (size_t k = 0; k < cells.size(); ++k)
+      {
+        const double* b = &(*this->CellBoxes)[6 * cells[k]];
+        double share = 1.0;
+        for (int d = 0; d < 3; ++d)
+        {
+          const double width = b[2 * d + 1] - b[2 * d];
+          if (width > 0.0)
+          {
+            share *= std::max(0.0, std::min(b[2 * d + 1], box[2 * d + 1]) - std::max(b[2 * d], box[2 * d])) / width;
+          }
+        }
+        weight[k] = share * (*this->Costs)[cells[k]];
+        from[k] = std::max(b[2 * axis], x0);
+        to[k] = std::min(b[2 * axis + 1], x1);
+      }
+      auto balance = [&](double x) {
+        double lo = 0.0, hi = 0.0;
+        for (size_t k = 0; k < cells.size(); ++k)
+        {
+          const double width = to[k] - from[k];
+          const double f = width > 0.0 ? std::min(1.0, std::max(0.0, (x - from[k]) / width))
+                                       : (from[k] < x ? 1.0 : 0.0);
+          lo += f * weight[k];
+          hi += (1.0 - f) * weight[k];
+        }
+        return lo / left - hi / right;
+      };
+      double a = x0, b = x1;
+      for (int it = 0; it < 50; ++it)
+      {
+        const double m = 0.5 * (a + b);
+        (balance(m) < 0.0 ? a : b) = m;
+      }
+      const double cut = 0.5 * (a + b);
+      return (cut > x0 && cut < x1) ? cut : 0.5 * (x0 + x1);
+    }
+    std::vector<std::pair<double, double>> starts, ends;
+    starts.reserve(cells.size());
+    ends.reserve(cells.size());
+    for (vtkIdType c : cells)
+    {
+      const double* b = &(*this->CellBoxes)[6 * c];
+      starts.emplace_back(b[2 * axis], (*this->Costs)[c]);
+      ends.emplace_back(b[2 * axis + 1], (*this->Costs)[c]);
+    }
+    std::sort(starts.begin(), starts.end());
+    std::sort(ends.begin(), ends.end());
+    std::vector<double> startSum(starts.size() + 1, 0.0), endSum(ends.size() + 1, 0.0);
+    for (size_t i = 0; i < starts.size(); ++i)
+    {
+      startSum[i + 1] = startSum[i] + starts[i].second;
+      endSum[i + 1] = endSum[i] + ends[i].second;
+    }
+    auto below = [&](double x) {  // cells with start < x
+      const size_t i = std::lower_bound(starts.begin(), starts.end(), std::make_pair(x, -1.0)) - starts.begin();
+      return startSum[i];
+    };
+    auto above = [&](double x) {  // cells with end > x
+      const size_t i = std::upper_bound(ends.begin(), ends.end(), std::make_pair(x, VTK_DOUBLE_MAX)) - ends.begin();
+      return endSum.back() - endSum[i];
+    };
+    double a = x0, b = x1;
+    for (int it = 0; it < 60; ++it)
+    {
+      const double m = 0.5 * (a + b);
+      if (below(m) / left < above(m) / right)
+      {
+        a = m;
+      }
+      else
+      {
+        b = m;
+      }
+    }
+    const double cut = 0.5 * (a + b);
+    return (cut > x0 && cut < x1) ? cut : 0.5 * (x0 + x1);
+  }
+
+};
+}
+
+int vtkObjectSpacePartitioner::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  return 1;
+}
+
+bool vtkObjectSpacePartitioner::GetRegionBox(int r, double box[6])
+{
+  if (r < 0 || 6 * static_cast<size_t>(r) + 6 > this->Boxes.size())
+  {
+    return false;
+  }
+  std::copy(&this->Boxes[6 * r], &this->Boxes[6 * r] + 6, box);
+  return true;
+}
+
+int vtkObjectSpacePartitioner::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
+  vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(outputVector);
+  this->Boxes.clear();
+  this->LoadBalance = this->ReplicationFactor = 0.0;
+  const int R = this->NumberOfRegions;
+  if (R < 1 || R > 4096)
+  {
+    vtkErrorMacro("NumberOfRegions " << R << " is outside 1..4096.");
+    return 0;
+  }
+  if (!input || input->GetNumberOfCells() == 0 || input->GetNumberOfPoints() == 0)
+  {
+    vtkErrorMacro("The input has no cells to partition.");
+    return 0;
+  }
+  const vtkIdType n = input->GetNumberOfCells();
+
+  // Per cell: bounding box, centroid, cost.
+  std::vector<double> boxes(6 * n), centroids(3 * n), costs(n);
+  {
+    vtkNew<vtkGenericCell> cell;
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; c < n; ++c)
+    {
+      input->GetCellPoints(c, ids);
+      double* b = &boxes[6 * c];
+      double* m = &centroids[3 * c];
+      b[0] = b[2] = b[4] = VTK_DOUBLE_MAX;
+      b[1] = b[3] = b[5] = -VTK_DOUBLE_MAX;
+      m[0] = m[1] = m[2] = 0.0;
+      const vtkIdType np = ids->GetNumberOfIds();
+      double p[8][3];
+      for (vtkIdType k = 0; k < np; ++k)
+      {
+        double x[3];
+        input->GetPoint(ids->GetId(k), x);
+        if (k < 8)
+        {
+          std::copy(x, x + 3, p[k]);
+        }
+        for (int d = 0; d < 3; ++d)
+        {
+          b[2 * d] = std::min(b[2 * d], x[d]);
+          b[2 * d + 1] = std::max(b[2 * d + 1], x[d]);
+          m[d] += x[d] / std::max<vtkIdType>(1, np);
+        }
+      }
+      if (this->CostModel == COST_CELLS)
+      {
+        costs[c] = 1.0;
+      }
+      else if (np == 4 && input->GetCellType(c) == VTK_TETRA)
+      {
+        costs[c] = 0.25 * (TriangleArea(p[1], p[2], p[3]) + TriangleArea(p[0], p[2], p[3]) +
+                            TriangleArea(p[0], p[1], p[3]) + TriangleArea(p[0], p[1], p[2]));
+      }
+      else
+      {
+        // Other cells: a quarter of the surface of their faces.
+        input->GetCell(c, cell);
+        double area = 0.0;
+        for (int f = 0; f < cell->GetNumberOfFaces(); ++f)
+        {
+          vtkCell* face = cell->GetFace(f);
+          vtkPoints* fp = face->GetPoints();
+          for (vtkIdType k = 1; k + 1 < fp->GetNumberOfPoints(); ++k)
+          {
+            double a[3], bb[3], cc[3];
+            fp->GetPoint(0, a);
+            fp->GetPoint(k, bb);
+            fp->GetPoint(k + 1, cc);
+            area += TriangleArea(a, bb, cc);
+          }
+        }
+        costs[c] = 0.25 * area;
+      }
+    }
+  }
+  this->UpdateProgress(0.3);
+
+  // The regions.
+  double bounds[6];
+  input->GetBounds(bounds);
+  Partition part;
+  part.Costs = &costs;
+  part.CellBoxes = &boxes;
+  part.Fractional = this->CostModel == COST_AREA;
+  std::vector<vtkIdType> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  if (this->Method == KD_TREE)
+  {
+    part.KdTree(order, bounds, R);
+  }
+  else
+  {
+    int axis = 0;
+    for (int d = 1; d < 3; ++d)
+    {
+      if (bounds[2 * d + 1] - bounds[2 * d] > bounds[2 * axis + 1] - bounds[2 * axis])
+      {
+        axis = d;
+      }
+    }
+    // Slab r takes one board's share of what is left, by the same balanced cut.
+    double box[6];
+    std::copy(bounds, bounds + 6, box);
+    std::vector<vtkIdType> rest = order;
+    for (int r = 0; r < R - 1; ++r)
+    {
+      const double cut = part.BalancedCut(rest, box, axis, 1, R - r - 1);
+      double slab[6];
+      std::copy(box, box + 6, slab);
+      slab[2 * axis + 1] = cut;
+      part.Boxes.insert(part.Boxes.end(), slab, slab + 6);
+      box[2 * axis] = cut;
+      rest.erase(std::remove_if(rest.begin(), rest.end(),
+                   [&](vtkIdType c) { return boxes[6 * c + 2 * axis + 1] <= cut; }),
+        rest.end());
+    }
+    part.Boxes.insert(part.Boxes.end(), box, box + 6);
+  }
+  this->Boxes = part.Boxes;
+  this->UpdateProgress(0.5);
+
+  // Every cell into every region its bounding box overlaps with positive volume
+  // (a cell that only touches a region's face contributes nothing to it).
+  std::vector<std::vector<vtkIdType>> members(R);
+  std::vector<double> regionCost(R, 0.0);
+  vtkIdType placed = 0;
+  for (vtkIdType c = 0; c < n; ++c)
+  {
+    const double* b = &boxes[6 * c];
+    bool any = false;
+    for (int r = 0; r < R; ++r)
+    {
+      const double* q = &this->Boxes[6 * r];
+      if (b[0] < q[1] && b[1] > q[0] && b[2] < q[3] && b[3] > q[2] && b[4] < q[5] && b[5] > q[4])
+      {
+        members[r].push_back(c);
+        double share = 1.0;
+        if (this->CostModel == COST_AREA)
+        {
+          // The region renders the part of the cell inside its box.
+          for (int d = 0; d < 3; ++d)
+          {
+            const double width = b[2 * d + 1] - b[2 * d];
+            if (width > 0.0)
+            {
+              share *= (std::min(b[2 * d + 1], q[2 * d + 1]) - std::max(b[2 * d], q[2 * d])) / width;
+            }
+          }
+        }
+        regionCost[r] += share * costs[c];
+        any = true;
+      }
+    }
+    if (!any)
+    {
+      // A flat cell on a region face: give it to the region of its centroid.
+      const double* m = &centroids[3 * c];
+      for (int r = 0; r < R; ++r)
+      {
+        const double* q = &this->Boxes[6 * r];
+        if (m[0] >= q[0] && m[0] <= q[1] && m[1] >= q[2] && m[1] <= q[3] && m[2] >= q[4] && m[2] <= q[5])
+        {
+          members[r].push_back(c);
+          regionCost[r] += costs[c];
+          break;
+        }
+      }
+    }
+  }
+  for (const auto& m : members)
+  {
+    placed += static_cast<vtkIdType>(m.size());
+  }
+  const double mean = std::accumulate(regionCost.begin(), regionCost.end(), 0.0) / R;
+  this->LoadBalance = mean > 0.0 ? *std::max_element(regionCost.begin(), regionCost.end()) / mean : 1.0;
+  this->ReplicationFactor = static_cast<double>(placed) / n;
+  this->UpdateProgress(0.7);
+
+  // The blocks: shared points and point data, the region's cells.
+  vtkPoints* points = nullptr;
+  vtkNew<vtkPoints> copiedPoints;
+  if (auto* ps = vtkPointSet::SafeDownCast(input))
+  {
+    points = ps->GetPoints();
+  }
+  else
+  {
+    copiedPoints->SetNumberOfPoints(input->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+    {
+      copiedPoints->SetPoint(i, input->GetPoint(i));
+    }
+    points = copiedPoints;
+  }
+  output->SetNumberOfBlocks(R);
+  vtkNew<vtkIdList> ids;
+  for (int r = 0; r < R; ++r)
+  {
+    vtkNew<vtkUnstructuredGrid> block;
+    block->SetPoints(points);
+    block->GetPointData()->ShallowCopy(input->GetPointData());
+    const vtkIdType m = static_cast<vtkIdType>(members[r].size());
+    block->Allocate(m);
+    block->GetCellData()->CopyAllocate(input->GetCellData(), m);
+    vtkNew<vtkIdTypeArray> cellIds;
+    cellIds->SetName("vtkOriginalCellIds");
+    cellIds->SetNumberOfTuples(m);
+    for (vtkIdType k = 0; k < m; ++k)
+    {
+      const vtkIdType c = members[r][k];
+      input->GetCellPoints(c, ids);
+      block->InsertNextCell(input->GetCellType(c), ids);
+      block->GetCellData()->CopyData(input->GetCellData(), c, k);
+      cellIds->SetValue(k, c);
+    }
+    block->GetCellData()->RemoveArray("vtkOriginalCellIds");
+    block->GetCellData()->AddArray(cellIds);
+    vtkNew<vtkIntArray> id;
+    id->SetName("RegionId");
+    id->InsertNextValue(r);
+    vtkNew<vtkDoubleArray> box;
+    box->SetName("RegionBox");
+    box->SetNumberOfValues(6);
+    for (int d = 0; d < 6; ++d)
+    {
+      box->SetValue(d, this->Boxes[6 * r + d]);
+    }
+    vtkNew<vtkDoubleArray> cost;
+    cost->SetName("RegionCost");
+    cost->InsertNextValue(regionCost[r]);
+    block->GetFieldData()->AddArray(id);
+    block->GetFieldData()->AddArray(box);
+    block->GetFieldData()->AddArray(cost);
+    output->SetBlock(r, block);
+  }
+  vtkNew<vtkDoubleArray> balance;
+  balance->SetName("LoadBalance");
+  balance->InsertNextValue(this->LoadBalance);
+  vtkNew<vtkDoubleArray> replication;
+  replication->SetName("ReplicationFactor");
+  replication->InsertNextValue(this->ReplicationFactor);
+  output->GetFieldData()->AddArray(balance);
+  output->GetFieldData()->AddArray(replication);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkObjectSpacePartitioner::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfRegions: " << this->NumberOfRegions << "\n";
+  os << indent << "Method: " << (this->Method == KD_TREE ? "kd-tree" : "slabs") << "\n";
+  os << indent << "CostModel: " << (this->CostModel == COST_CELLS ? "cells" : "area") << "\n";
+  os << indent << "LoadBalance: " << this->LoadBalance << "\n";
+  os << indent << "ReplicationFactor: " << this->ReplicationFactor << "\n";
+}
