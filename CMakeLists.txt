@@ -36,7 +36,7 @@ endif ()
 vtk_module_find_modules(tetflow_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
 vtk_module_scan(
   MODULE_FILES      ${tetflow_module_files}
-  REQUEST_MODULES   TetFlow::Filters TetFlow::Rendering
+  REQUEST_MODULES   TetFlow::Filters TetFlow::Rendering TetFlow::Simulator
   PROVIDES_MODULES  tetflow_modules
   ENABLE_TESTS      OFF)
 

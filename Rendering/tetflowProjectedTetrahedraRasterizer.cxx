@@ -146,6 +146,7 @@ struct TileContext
   const int32_t* TileStart;
   const int32_t* TileItems;
   const float* RayLength;  // per pixel |d(i, j)|
+  const float* MinT;       // per pixel, or null (then 0)
   const float* MaxT;       // per pixel, or null (then 1)
   float* RGBA;
   int Width, Height, TileSize, TilesX;
@@ -156,9 +157,10 @@ inline void ShadeSegment(const TileContext& ctx, const TetSetup& ts, int i, int 
   double tout, ThreadStats& st)
 {
   const size_t pix = static_cast<size_t>(j) * ctx.Width + i;
-  if (tin < 0.0)
+  const double tmin = ctx.MinT ? ctx.MinT[pix] : 0.0;
+  if (tin < tmin)
   {
-    tin = 0.0;
+    tin = tmin;
   }
   const double tmax = ctx.MaxT ? ctx.MaxT[pix] : 1.0;
   if (tout > tmax)
@@ -443,7 +445,8 @@ bool Unproject(const vtkMatrix4x4* inv, double x, double y, double z, double out
 
 bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const TransferFunction& tf,
   vtkTetFlowVisibilitySort* sort, vtkCamera* camera, vtkMatrix4x4* modelToWorld, int width,
-  int height, const float* depth, float* rgba, FrameStatistics& stats, std::string& error)
+  int height, const float* depth, float* rgba, FrameStatistics& stats, std::string& error,
+  const double* clipBox)
 {
   const double start = Now();
   stats = FrameStatistics();
@@ -546,6 +549,50 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
       }
     });
     maxT = this->MaxT.data();
+  }
+
+  const float* minT = nullptr;
+  if (clipBox)
+  {
+    // The ray's parameter interval inside the box, per pixel (slab test);
+    // both boards on either side of a cut compute the same t for it.
+    if (!maxT)
+    {
+      this->MaxT.assign(npix, 1.0f);
+      maxT = this->MaxT.data();
+    }
+    this->MinT.resize(npix);
+    vtkSMPTools::For(0, height, [&](vtkIdType jb, vtkIdType je) {
+      for (vtkIdType j = jb; j < je; ++j)
+      {
+        for (int i = 0; i < width; ++i)
+        {
+          double lo = 0.0, hi = this->MaxT[j * width + i];
+          for (int d = 0; d < 3 && lo <= hi; ++d)
+          {
+            const double o = rf.O[d][0] + rf.O[d][1] * i + rf.O[d][2] * j;
+            const double dd = rf.D[d][0] + rf.D[d][1] * i + rf.D[d][2] * j;
+            if (dd != 0.0)
+            {
+              double a = (clipBox[2 * d] - o) / dd, b = (clipBox[2 * d + 1] - o) / dd;
+              if (a > b)
+              {
+                std::swap(a, b);
+              }
+              lo = std::max(lo, a);
+              hi = std::min(hi, b);
+            }
+            else if (o < clipBox[2 * d] || o >= clipBox[2 * d + 1])
+            {
+              hi = -1.0;  // parallel to the slab and outside it
+            }
+          }
+          this->MinT[j * width + i] = static_cast<float>(lo);
+          this->MaxT[j * width + i] = static_cast<float>(hi > lo ? hi : lo);
+        }
+      }
+    });
+    minT = this->MinT.data();
   }
 
   // Project the points.
@@ -756,6 +803,7 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
   ctx.TileStart = this->TileStart.data();
   ctx.TileItems = this->TileItems.data();
   ctx.RayLength = this->RayLength.data();
+  ctx.MinT = minT;
   ctx.MaxT = maxT;
   ctx.RGBA = rgba;
   ctx.Width = width;

@@ -53,10 +53,14 @@ public:
   /** Renders mesh into rgba (width*height*4 floats, premultiplied, row 0 at
    *  the bottom), cleared first.  depth: optional window depth values in
    *  [0, 1] (width*height) of opaque geometry that the rays stop at.
-   *  modelToWorld may be null.  Returns false with error set on bad input. */
+   *  modelToWorld may be null.  clipBox: optional region (xmin, xmax, ymin,
+   *  ymax, zmin, zmax, model coordinates) that every ray segment is clipped
+   *  to: a board's share of a tetrahedron that crosses its region's
+   *  boundary (the paper's Figure 10).  Returns false with error set on bad
+   *  input. */
   bool Render(const PreparedMesh& mesh, const TransferFunction& tf, vtkTetFlowVisibilitySort* sort,
     vtkCamera* camera, vtkMatrix4x4* modelToWorld, int width, int height, const float* depth,
-    float* rgba, FrameStatistics& stats, std::string& error);
+    float* rgba, FrameStatistics& stats, std::string& error, const double* clipBox = nullptr);
 
   int TileSize = 32;
   /** Called on the calling thread between stages, with the fraction done. */
@@ -71,7 +75,7 @@ private:
   std::vector<int32_t> TileRange;  // 4 per tet: tx0, ty0, tx1, ty1 (tx0 < 0: culled)
   std::vector<uint8_t> Clipped;
   std::vector<int32_t> TileStart, TileItems;
-  std::vector<float> RayLength, MaxT;
+  std::vector<float> RayLength, MinT, MaxT;
 };
 
 }

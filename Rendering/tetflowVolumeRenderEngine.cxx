@@ -2,7 +2,15 @@
 
 #include "vtkCentroidVisibilitySort.h"
 #include "vtkCircumsphereVisibilitySort.h"
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkLayerVisibilityOrder.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkObjectSpacePartitioner.h"
+#include "vtkPointData.h"
+#include "vtkUnstructuredGrid.h"
 #include "vtkDataSet.h"
 #include "vtkTopologicalVisibilitySort.h"
 #include "vtkColorTransferFunction.h"
@@ -51,7 +59,72 @@ bool VolumeRenderEngine::SetInput(vtkDataSet* input, vtkDataArray* scalars, std:
   this->PreparedTime = time;
   this->TFProperty = nullptr;  // the scalar range may have changed
   this->SortReason.clear();
+  this->Boards.clear();
+  this->BoardsFor = 0;
   return true;
+}
+
+bool VolumeRenderEngine::PreparePartition(std::string& error)
+{
+  const int R = this->NumberOfRenderers;
+  if (this->BoardsFor == R && this->BoardsMethod == this->PartitionMethod &&
+    this->BoardsTime == this->PreparedTime && !this->Boards.empty())
+  {
+    return true;
+  }
+  this->Boards.clear();
+  vtkNew<vtkObjectSpacePartitioner> partition;
+  partition->SetInputData(this->PreparedInput);
+  partition->SetNumberOfRegions(R);
+  partition->SetMethod(this->PartitionMethod);
+  partition->Update();
+  vtkMultiBlockDataSet* blocks = partition->GetOutput();
+  if (!blocks || static_cast<int>(blocks->GetNumberOfBlocks()) != R)
+  {
+    error = "the object-space partition failed";
+    return false;
+  }
+  this->RegionBoxes.assign(6 * R, 0.0);
+  const char* name = this->PreparedScalars->GetName();
+  for (int r = 0; r < R; ++r)
+  {
+    auto* block = vtkUnstructuredGrid::SafeDownCast(blocks->GetBlock(r));
+    double box[6];
+    partition->GetRegionBox(r, box);
+    std::copy(box, box + 6, &this->RegionBoxes[6 * r]);
+    vtkDataArray* scalars = this->Prepared->CellScalars
+      ? (name ? block->GetCellData()->GetArray(name) : block->GetCellData()->GetScalars())
+      : (name ? block->GetPointData()->GetArray(name) : block->GetPointData()->GetScalars());
+    std::unique_ptr<PreparedMesh> mesh(new PreparedMesh);
+    if (!scalars || !mesh->Build(block, scalars, error))
+    {
+      error = "board " + std::to_string(r) + ": " + (error.empty() ? "no scalars" : error);
+      this->Boards.clear();
+      return false;
+    }
+    this->Boards.push_back(std::move(mesh));
+  }
+  this->LoadBalance = partition->GetLoadBalance();
+  this->ReplicationFactor = partition->GetReplicationFactor();
+  this->BoardsFor = R;
+  this->BoardsMethod = this->PartitionMethod;
+  this->BoardsTime = this->PreparedTime;
+  return true;
+}
+
+int VolumeRenderEngine::SortFor(const PreparedMesh& mesh)
+{
+  if (this->Method != SortMethod::Automatic)
+  {
+    this->SortReason = "chosen by the user";
+    return static_cast<int>(this->Method);
+  }
+  const vtkIdType violations = mesh.DelaunayViolations();
+  this->SortReason = violations == 0
+    ? std::string("the mesh is Delaunay (no interior face violates the empty-sphere test)")
+    : std::to_string(violations) +
+      " interior faces violate the empty-sphere test: the mesh is not Delaunay";
+  return violations == 0 ? 1 : 2;
 }
 
 bool VolumeRenderEngine::Render(vtkVolumeProperty* property, vtkCamera* camera,
@@ -82,22 +155,88 @@ bool VolumeRenderEngine::Render(vtkVolumeProperty* property, vtkCamera* camera,
       property->GetColorChannels(0) == 3 ? property->GetRGBTransferFunction(0)->GetMTime()
                                          : property->GetGrayTransferFunction(0)->GetMTime() });
   }
-  int method = static_cast<int>(this->Method);
-  if (this->Method == SortMethod::Automatic)
+  if (this->NumberOfRenderers <= 1)
   {
-    const vtkIdType violations = mesh.DelaunayViolations();
-    method = violations == 0 ? 1 : 2;
-    this->SortReason = violations == 0
-      ? std::string("the mesh is Delaunay (no interior face violates the empty-sphere test)")
-      : std::to_string(violations) +
-        " interior faces violate the empty-sphere test: the mesh is not Delaunay";
+    this->BoardStats.assign(1, FrameStatistics());
+    this->BoardOrder.assign(1, 0);
+    this->LoadBalance = this->ReplicationFactor = 1.0;
+    const bool ok = this->Rasterizer.Render(mesh, this->TF, this->Sorts[this->SortFor(mesh)], camera,
+      modelToWorld, width, height, depth, rgba, this->BoardStats[0], error);
+    this->Stats = this->BoardStats[0];
+    return ok;
   }
-  else
+
+  // Steps I-VII of the paper's Figure 6: each board renders its region's
+  // cells, every ray segment clipped to the region's box, into a layer of
+  // its own; the layers are composited in the view's order of the regions.
+  if (!this->PreparePartition(error))
   {
-    this->SortReason = "chosen by the user";
+    return false;
   }
-  return this->Rasterizer.Render(mesh, this->TF, this->Sorts[method], camera, modelToWorld, width,
-    height, depth, rgba, this->Stats, error);
+  const int R = this->NumberOfRenderers;
+  const size_t npix = static_cast<size_t>(width) * height;
+  this->Layers.resize(4 * npix * R);
+  this->BoardStats.assign(R, FrameStatistics());
+  auto progress = this->Rasterizer.Progress;
+  for (int r = 0; r < R; ++r)
+  {
+    const PreparedMesh& board = *this->Boards[r];
+    this->Rasterizer.Progress = nullptr;
+    if (!this->Rasterizer.Render(board, this->TF, this->Sorts[this->SortFor(board)], camera,
+          modelToWorld, width, height, depth, &this->Layers[4 * npix * r], this->BoardStats[r], error,
+          &this->RegionBoxes[6 * r]))
+    {
+      this->Rasterizer.Progress = progress;
+      return false;
+    }
+    if (progress)
+    {
+      progress(0.95 * (r + 1) / R);
+    }
+  }
+  this->Rasterizer.Progress = progress;
+  vtkNew<vtkLayerVisibilityOrder> order;
+  order->SetRegionBoxes(R, this->RegionBoxes.data());
+  const ViewPoint view = vtkTetFlowVisibilitySort::MakeViewPoint(camera, modelToWorld);
+  if (!order->ComputeOrder(view.Parallel, view.Eye, view.Direction))
+  {
+    error = "the regions admit no visibility order";
+    return false;
+  }
+  std::vector<const float*> layers(R);
+  for (int r = 0; r < R; ++r)
+  {
+    layers[r] = &this->Layers[4 * npix * r];
+  }
+  order->CompositeFrontToBack(layers, npix, rgba);
+  this->BoardOrder = order->GetOrderVector();
+
+  // Totals over the boards (replicated tetrahedra count once per board).
+  FrameStatistics total;
+  total.Tetrahedra = mesh.NumberOfTets;
+  total.SortName = this->BoardStats[0].SortName;
+  for (const FrameStatistics& b : this->BoardStats)
+  {
+    total.RenderedTetrahedra += b.RenderedTetrahedra;
+    for (int c = 0; c < 5; ++c)
+    {
+      total.ClassCounts[c] += b.ClassCounts[c];
+    }
+    total.Triangles += b.Triangles;
+    total.Fragments += b.Fragments;
+    total.CycleBreaks += b.CycleBreaks;
+    total.SortSeconds += b.SortSeconds;
+    total.ProjectSeconds += b.ProjectSeconds;
+    total.BinSeconds += b.BinSeconds;
+    total.RasterSeconds += b.RasterSeconds;
+    total.TotalSeconds += b.TotalSeconds;
+  }
+  this->Stats = total;
+  if (progress)
+  {
+    progress(1.0);
+  }
+  return true;
 }
 
 }

@@ -15,6 +15,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 class vtkDataArray;
 class vtkDataSet;
@@ -46,6 +47,16 @@ public:
     int width, int height, const float* depth, float* rgba, std::string& error);
 
   SortMethod Method = SortMethod::Automatic;
+  /** Renderer boards (regions of vtkObjectSpacePartitioner), 1..4096. */
+  int NumberOfRenderers = 1;
+  int PartitionMethod = 0;  // vtkObjectSpacePartitioner::KD_TREE or SLABS
+  /** Per-board statistics of the last frame (one entry when unpartitioned). */
+  std::vector<FrameStatistics> BoardStats;
+  /** Front-to-back order of the boards in the last frame. */
+  std::vector<int> BoardOrder;
+  /** Region boxes (6 per board) of the partition in use. */
+  std::vector<double> RegionBoxes;
+  double LoadBalance = 1.0, ReplicationFactor = 1.0;
   FrameStatistics Stats;
   std::string SortReason;  // why the automatic choice was made
   const PreparedMesh& Mesh() const { return *this->Prepared; }
@@ -62,6 +73,14 @@ private:
   vtkMTimeType TFTime = 0;
   double TFRange[2] = { 0, 0 };
   vtkSmartPointer<vtkTetFlowVisibilitySort> Sorts[4];
+  // The partition: one prepared mesh per board, rebuilt when the input, the
+  // number of boards or the method change.
+  bool PreparePartition(std::string& error);
+  int SortFor(const PreparedMesh& mesh);
+  std::vector<std::unique_ptr<PreparedMesh>> Boards;
+  int BoardsFor = 0, BoardsMethod = -1;
+  vtkMTimeType BoardsTime = 0;
+  std::vector<float> Layers;
   ProjectedTetrahedraRasterizer Rasterizer;
 };
 

@@ -151,10 +151,9 @@ int vtkCompositionNetworkImageFilter::RequestData(
                                 << " is outside 1..16384.");
     return 0;
   }
-  if (this->NumberOfRenderers != 1)
+  if (this->NumberOfRenderers < 1 || this->NumberOfRenderers > 4096)
   {
-    vtkErrorMacro("NumberOfRenderers " << this->NumberOfRenderers
-                                       << ": only one renderer board is implemented.");
+    vtkErrorMacro("NumberOfRenderers " << this->NumberOfRenderers << " is outside 1..4096.");
     return 0;
   }
   if (!input)
@@ -233,6 +232,8 @@ int vtkCompositionNetworkImageFilter::RequestData(
   rgba->SetNumberOfComponents(4);
   rgba->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
   this->Engine->Method = static_cast<tetflow::SortMethod>(this->SortMethod);
+  this->Engine->NumberOfRenderers = this->NumberOfRenderers;
+  this->Engine->PartitionMethod = this->PartitionMethod;
   this->UpdateProgress(0.3);
   this->Engine->SetProgress([this](double p) { this->UpdateProgress(0.3 + 0.7 * p); });
   const bool rendered = this->Engine->Render(this->VolumeProperty, camera, this->ModelMatrix, w, h, nullptr,
@@ -245,6 +246,31 @@ int vtkCompositionNetworkImageFilter::RequestData(
   }
   output->GetPointData()->SetScalars(rgba);
   return 1;
+}
+
+double vtkCompositionNetworkImageFilter::GetLoadBalance()
+{
+  return this->Engine->LoadBalance;
+}
+double vtkCompositionNetworkImageFilter::GetReplicationFactor()
+{
+  return this->Engine->ReplicationFactor;
+}
+int vtkCompositionNetworkImageFilter::GetBoardOrder(int i)
+{
+  return (i >= 0 && i < static_cast<int>(this->Engine->BoardOrder.size())) ? this->Engine->BoardOrder[i] : -1;
+}
+vtkIdType vtkCompositionNetworkImageFilter::GetBoardFragments(int r)
+{
+  return (r >= 0 && r < static_cast<int>(this->Engine->BoardStats.size()))
+    ? this->Engine->BoardStats[r].Fragments
+    : 0;
+}
+double vtkCompositionNetworkImageFilter::GetBoardTime(int r)
+{
+  return (r >= 0 && r < static_cast<int>(this->Engine->BoardStats.size()))
+    ? this->Engine->BoardStats[r].TotalSeconds
+    : 0.0;
 }
 
 vtkIdType vtkCompositionNetworkImageFilter::GetNumberOfTetrahedra()
@@ -307,6 +333,7 @@ void vtkCompositionNetworkImageFilter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Size: " << this->Size[0] << " x " << this->Size[1] << "\n";
   os << indent << "NumberOfRenderers: " << this->NumberOfRenderers << "\n";
+  os << indent << "PartitionMethod: " << this->PartitionMethod << "\n";
   os << indent << "SortMethod: " << this->SortMethod << "\n";
   os << indent << "ResetClippingRange: " << this->ResetClippingRange << "\n";
   os << indent << "Camera: " << this->Camera << "\n";

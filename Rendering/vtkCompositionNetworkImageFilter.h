@@ -81,9 +81,23 @@ public:
   ///@}
 
   ///@{
-  /** Number of simulated renderer boards.  Only 1 is implemented so far. */
+  /**
+   * Number of simulated renderer boards, 1..4096 (default 1).  With R > 1
+   * the mesh is partitioned into R regions (vtkObjectSpacePartitioner),
+   * each board renders its region's cells with every ray segment clipped to
+   * the region's box into a layer of its own, and the layers are composited
+   * front to back in the view's order of the regions
+   * (vtkLayerVisibilityOrder): the paper's Figure 6.  The image is the R = 1
+   * image to rounding.
+   */
   vtkSetMacro(NumberOfRenderers, int);
   vtkGetMacro(NumberOfRenderers, int);
+  ///@}
+
+  ///@{
+  /** The partition: vtkObjectSpacePartitioner::KD_TREE (default) or SLABS. */
+  vtkSetClampMacro(PartitionMethod, int, 0, 1);
+  vtkGetMacro(PartitionMethod, int);
   ///@}
 
   ///@{
@@ -118,6 +132,14 @@ public:
   double GetFrameTime();
   const char* GetSortName();
   const char* GetSortReason();
+  /** Partition of the last frame: max/mean region cost, cells in all
+   *  regions / cells, the i-th board in compositing order, and per board
+   *  its fragments and its time in seconds. */
+  double GetLoadBalance();
+  double GetReplicationFactor();
+  int GetBoardOrder(int i);
+  vtkIdType GetBoardFragments(int board);
+  double GetBoardTime(int board);
   /** Time of the last preprocessing (step I), seconds; 0 when cached. */
   vtkGetMacro(PreprocessTime, double);
   ///@}
@@ -140,6 +162,7 @@ protected:
   vtkMatrix4x4* ModelMatrix = nullptr;
   int Size[2] = { 512, 512 };
   int NumberOfRenderers = 1;
+  int PartitionMethod = 0;
   int SortMethod = SORT_AUTOMATIC;
   bool ResetClippingRange = true;
   double PreprocessTime = 0.0;

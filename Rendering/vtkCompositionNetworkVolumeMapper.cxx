@@ -106,6 +106,7 @@ void vtkCompositionNetworkVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     std::any_of(this->Depth.begin(), this->Depth.end(), [](float z) { return z < 1.0f; });
 
   this->Engine->Method = static_cast<tetflow::SortMethod>(this->SortMethod);
+  this->Engine->NumberOfRenderers = this->NumberOfRenderers;
   this->InvokeEvent(vtkCommand::VolumeMapperRenderStartEvent, nullptr);
   if (!this->Engine->Render(vol->GetProperty(), ren->GetActiveCamera(), vol->GetMatrix(), w, h,
         opaque ? this->Depth.data() : nullptr, this->Image.data(), error))

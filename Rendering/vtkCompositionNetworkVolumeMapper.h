@@ -43,8 +43,10 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /** Number of simulated renderer boards (default 1; only 1 so far). */
-  vtkSetClampMacro(NumberOfRenderers, int, 1, 1);
+  /** Number of simulated renderer boards, 1..4096 (default 1): rendered
+   *  through the partition and the layer compositing of
+   *  vtkCompositionNetworkImageFilter. */
+  vtkSetClampMacro(NumberOfRenderers, int, 1, 4096);
   vtkGetMacro(NumberOfRenderers, int);
   ///@}
 

@@ -25,6 +25,8 @@ tetflow_python_test(Python.MapperBaseline TestMapperBaseline.py)
 tetflow_python_test(Python.NearPlaneAndCells TestNearPlaneAndCells.py)
 tetflow_python_test(Python.SortCycles TestSortCycles.py)
 tetflow_python_test(Python.Partition TestPartition.py)
+tetflow_python_test(Python.RendererInvarianceSPX TestRendererInvariance.py spx)
+tetflow_python_test(Python.RendererInvarianceOxygenPost TestRendererInvariance.py post)
 
 # C++ unit test of the header-only ray-segment kernels.
 add_executable(TestRaySegmentIntegral Cxx/TestRaySegmentIntegral.cxx)

@@ -13,5 +13,6 @@ import vtkmodules.vtkRenderingVolume  # noqa: F401
 
 from .tetflowFilters import *  # noqa: F401,F403
 from .tetflowRendering import *  # noqa: F401,F403
+from .tetflowSimulator import *  # noqa: F401,F403
 
 __version__ = "0.1.0"

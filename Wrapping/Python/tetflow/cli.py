@@ -140,6 +140,7 @@ def prepare(args, progress):
     f.SetVolumeProperty(prop)
     f.SetSize(w, h)
     f.SetSortMethod({"auto": 0, "circumsphere": 1, "topological": 2, "centroid": 3}[args.sort])
+    f.SetNumberOfRenderers(getattr(args, "renderers", 1))
     return data, pre, tets, f, prop, cam
 
 
@@ -166,6 +167,12 @@ def statistics(f, pre, seconds):
         "seconds": {"frame": f.GetFrameTime(), "sort": f.GetSortTime(), "project": f.GetProjectionTime(),
                     "bin": f.GetBinningTime(), "raster": f.GetRasterTime(), "total_command": seconds},
         "tets_per_second": f.GetNumberOfRenderedTetrahedra() / max(1e-9, f.GetFrameTime()),
+        "renderers": f.GetNumberOfRenderers(),
+        "load_balance": f.GetLoadBalance(),
+        "replication_factor": f.GetReplicationFactor(),
+        "board_order": [f.GetBoardOrder(i) for i in range(f.GetNumberOfRenderers())],
+        "board_fragments": [f.GetBoardFragments(r) for r in range(f.GetNumberOfRenderers())],
+        "board_seconds": [f.GetBoardTime(r) for r in range(f.GetNumberOfRenderers())],
     }
 
 
@@ -211,10 +218,8 @@ def cmd_render(args):
     import numpy as np
     from vtkmodules.util import numpy_support
     from .scene import composite_over
-    if args.renderers < 1 or args.renderers > 1024:
-        raise TetFlowError("--renderers must be between 1 and 1024, not %d" % args.renderers)
-    if args.renderers != 1:
-        raise TetFlowError("--renderers %d: only one renderer board is implemented so far" % args.renderers)
+    if args.renderers < 1 or args.renderers > 4096:
+        raise TetFlowError("--renderers must be between 1 and 4096, not %d" % args.renderers)
     if args.layers:
         raise TetFlowError("--layers: OpenEXR layer output is not implemented yet")
     if args.mpi:

@@ -1,0 +1,5 @@
+set(classes
+  vtkLayerVisibilityOrder)
+
+vtk_module_add_module(TetFlow::Simulator
+  CLASSES ${classes})
