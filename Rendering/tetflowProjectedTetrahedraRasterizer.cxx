@@ -443,6 +443,137 @@ bool Unproject(const vtkMatrix4x4* inv, double x, double y, double z, double out
 }
 }
 
+void ProjectedTetrahedraRasterizer::FindRayConstraints(
+  const PreparedMesh& mesh, const void* frame, int width, int height)
+{
+  // Every boundary face (no neighbour) is scan-converted; at each pixel it
+  // covers, the ray meets it at t, entering or leaving the mesh.  Sorted
+  // by (pixel, t), a face left followed by a face entered is a gap in the
+  // mesh along that ray: the cell left must come before the cell entered.
+  const RayFrame& rf = *static_cast<const RayFrame*>(frame);
+  const std::vector<int32_t>& nb = mesh.Neighbors();
+  struct Hit
+  {
+    int32_t Pixel;
+    float T;
+    int32_t Tet;  // >= 0 entering, -(tet + 1) leaving
+    bool operator<(const Hit& o) const { return Pixel < o.Pixel || (Pixel == o.Pixel && T < o.T); }
+  };
+  vtkSMPThreadLocal<std::vector<Hit>> local;
+  vtkSMPTools::For(0, mesh.NumberOfTets, [&](vtkIdType begin, vtkIdType end) {
+    std::vector<Hit>& hits = local.Local();
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      const int32_t* v = &mesh.Tets[4 * t];
+      for (int k = 0; k < 4; ++k)
+      {
+        if (nb[4 * t + k] >= 0)
+        {
+          continue;
+        }
+        const int32_t f[3] = { v[(k + 1) % 4], v[(k + 2) % 4], v[(k + 3) % 4] };
+        if (this->NearClip[f[0]] < 0.0f || this->NearClip[f[1]] < 0.0f || this->NearClip[f[2]] < 0.0f)
+        {
+          continue;  // crosses the near plane: no reliable projection
+        }
+        Vec2 q[3];
+        for (int m = 0; m < 3; ++m)
+        {
+          q[m] = { this->Screen[2 * f[m]], this->Screen[2 * f[m] + 1] };
+        }
+        double area = Orient(q[0], q[1], q[2]);
+        if (area == 0.0)
+        {
+          continue;
+        }
+        const double* a = &mesh.Points[3 * f[0]];
+        const double* b = &mesh.Points[3 * f[1]];
+        const double* c = &mesh.Points[3 * f[2]];
+        const double* o = &mesh.Points[3 * v[k]];
+        const double ab[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+        const double ac[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+        double n[3] = { ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2],
+          ab[0] * ac[1] - ab[1] * ac[0] };
+        if (n[0] * (o[0] - a[0]) + n[1] * (o[1] - a[1]) + n[2] * (o[2] - a[2]) > 0.0)
+        {
+          n[0] = -n[0];
+          n[1] = -n[1];
+          n[2] = -n[2];
+        }
+        Affine num, den;
+        num.C = n[0] * (a[0] - rf.O[0][0]) + n[1] * (a[1] - rf.O[1][0]) + n[2] * (a[2] - rf.O[2][0]);
+        num.X = -(n[0] * rf.O[0][1] + n[1] * rf.O[1][1] + n[2] * rf.O[2][1]);
+        num.Y = -(n[0] * rf.O[0][2] + n[1] * rf.O[1][2] + n[2] * rf.O[2][2]);
+        den.C = n[0] * rf.D[0][0] + n[1] * rf.D[1][0] + n[2] * rf.D[2][0];
+        den.X = n[0] * rf.D[0][1] + n[1] * rf.D[1][1] + n[2] * rf.D[2][1];
+        den.Y = n[0] * rf.D[0][2] + n[1] * rf.D[1][2] + n[2] * rf.D[2][2];
+        if (area < 0.0)
+        {
+          std::swap(q[1], q[2]);
+        }
+        const int x0 = std::max(0, static_cast<int>(std::ceil(std::min({ q[0].X, q[1].X, q[2].X }))));
+        const int x1 = std::min(width - 1, static_cast<int>(std::floor(std::max({ q[0].X, q[1].X, q[2].X }))));
+        const int y0 = std::max(0, static_cast<int>(std::ceil(std::min({ q[0].Y, q[1].Y, q[2].Y }))));
+        const int y1 = std::min(height - 1, static_cast<int>(std::floor(std::max({ q[0].Y, q[1].Y, q[2].Y }))));
+        for (int j = y0; j <= y1; ++j)
+        {
+          for (int i = x0; i <= x1; ++i)
+          {
+            const Vec2 p = { static_cast<double>(i), static_cast<double>(j) };
+            if (Orient(q[0], q[1], p) < 0.0 || Orient(q[1], q[2], p) < 0.0 || Orient(q[2], q[0], p) < 0.0)
+            {
+              continue;
+            }
+            const double dn = den(i, j);
+            if (dn == 0.0)
+            {
+              continue;
+            }
+            const double tt = num(i, j) / dn;
+            if (tt < 0.0 || tt > 1.0)
+            {
+              continue;
+            }
+            const int32_t tet = static_cast<int32_t>(t);
+            hits.push_back({ j * width + i, static_cast<float>(tt), dn < 0.0 ? tet : -(tet + 1) });
+          }
+        }
+      }
+    }
+  });
+  std::vector<Hit> hits;
+  for (auto& h : local)
+  {
+    hits.insert(hits.end(), h.begin(), h.end());
+  }
+  vtkSMPTools::Sort(hits.begin(), hits.end());
+  this->Constraints.clear();
+  for (size_t i = 0; i < hits.size();)
+  {
+    size_t j = i;
+    int32_t left = -1;
+    for (; j < hits.size() && hits[j].Pixel == hits[i].Pixel; ++j)
+    {
+      if (hits[j].Tet < 0)
+      {
+        left = -(hits[j].Tet + 1);
+      }
+      else
+      {
+        if (left >= 0 && left != hits[j].Tet)
+        {
+          this->Constraints.emplace_back(left, hits[j].Tet);
+        }
+        left = -1;
+      }
+    }
+    i = j;
+  }
+  vtkSMPTools::Sort(this->Constraints.begin(), this->Constraints.end());
+  this->Constraints.erase(
+    std::unique(this->Constraints.begin(), this->Constraints.end()), this->Constraints.end());
+}
+
 bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const TransferFunction& tf,
   vtkTetFlowVisibilitySort* sort, vtkCamera* camera, vtkMatrix4x4* modelToWorld, int width,
   int height, const float* depth, float* rgba, FrameStatistics& stats, std::string& error,
@@ -634,7 +765,14 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
   // Step II: visibility sort.
   t0 = Now();
   const ViewPoint view = vtkTetFlowVisibilitySort::MakeViewPoint(camera, modelToWorld);
+  if (sort->UsesRayConstraints())
+  {
+    this->FindRayConstraints(mesh, &rf, width, height);
+    sort->SetRayConstraints(&this->Constraints);
+  }
   sort->ComputeOrder(mesh, view, this->Order);
+  sort->SetRayConstraints(nullptr);
+  stats.RayConstraints = static_cast<vtkIdType>(this->Constraints.size());
   stats.CycleBreaks = sort->GetNumberOfCycleBreaks();
   stats.SortSeconds = Now() - t0;
   if (this->Progress)

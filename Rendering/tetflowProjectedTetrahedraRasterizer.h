@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 class vtkCamera;
@@ -43,6 +44,7 @@ struct FrameStatistics
   vtkIdType Triangles = 0;
   vtkIdType Fragments = 0;           // pixel-tetrahedron integrations
   vtkIdType CycleBreaks = 0;
+  vtkIdType RayConstraints = 0;     // relations across gaps given to the sort
   double SortSeconds = 0, ProjectSeconds = 0, BinSeconds = 0, RasterSeconds = 0, TotalSeconds = 0;
   std::string SortName;
 };
@@ -67,6 +69,11 @@ public:
   std::function<void(double)> Progress;
 
 private:
+  // The relations of cells across gaps along the pixels' rays (frame is
+  // the RayFrame of this render), for sorts that use them.
+  void FindRayConstraints(const PreparedMesh& mesh, const void* frame, int width, int height);
+  std::vector<std::pair<int32_t, int32_t>> Constraints;
+
   // Per-frame buffers, kept between frames to avoid allocation.
   std::vector<double> Screen;   // x, y per point (pixel units, centre of pixel i at x = i)
   std::vector<float> NearClip;  // z + w in clip space (>= 0: in front of the near plane)

@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 class vtkIdTypeArray;
@@ -56,6 +57,22 @@ public:
   virtual void ComputeOrder(const tetflow::PreparedMesh& mesh, const tetflow::ViewPoint& view,
     std::vector<int32_t>& frontToBack) = 0;
 
+#ifndef __VTK_WRAP__
+  /**
+   * Extra relations (first before second, front to back) for the next
+   * ComputeOrder(): the order of cells that one pixel's ray meets across
+   * empty space, where face adjacency says nothing (non-convex or
+   * disconnected meshes).  Sorts that cannot use them ignore them.  Not
+   * owned; null for none.
+   */
+  void SetRayConstraints(const std::vector<std::pair<int32_t, int32_t>>* constraints)
+  {
+    this->RayConstraints = constraints;
+  }
+  /** Whether ComputeOrder() honours SetRayConstraints(). */
+  virtual bool UsesRayConstraints() const { return false; }
+#endif
+
   /** The view point of a camera, in the coordinates of a model whose
    *  model-to-world matrix is given (nullptr for identity). */
   static tetflow::ViewPoint MakeViewPoint(vtkCamera* camera, vtkMatrix4x4* modelToWorld);
@@ -65,6 +82,7 @@ protected:
   ~vtkTetFlowVisibilitySort() override;
 
   vtkIdType NumberOfCycleBreaks = 0;
+  const std::vector<std::pair<int32_t, int32_t>>* RayConstraints = nullptr;
 
 private:
   std::unique_ptr<tetflow::PreparedMesh> Mesh;

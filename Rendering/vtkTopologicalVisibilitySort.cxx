@@ -80,6 +80,34 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
     }
   });
 
+  // The ray constraints: each adds one to the in-degree of its second cell.
+  this->ExtraNextStart.assign(n + 1, 0);
+  this->ExtraPrevStart.assign(n + 1, 0);
+  const auto* extra = this->RayConstraints;
+  if (extra)
+  {
+    for (const auto& e : *extra)
+    {
+      ++this->ExtraNextStart[e.first + 1];
+      ++this->ExtraPrevStart[e.second + 1];
+      ++this->InDegree[e.second];
+    }
+    for (vtkIdType t = 0; t < n; ++t)
+    {
+      this->ExtraNextStart[t + 1] += this->ExtraNextStart[t];
+      this->ExtraPrevStart[t + 1] += this->ExtraPrevStart[t];
+    }
+    this->ExtraNext.resize(extra->size());
+    this->ExtraPrev.resize(extra->size());
+    std::vector<int32_t> fillNext(this->ExtraNextStart.begin(), this->ExtraNextStart.end() - 1);
+    std::vector<int32_t> fillPrev(this->ExtraPrevStart.begin(), this->ExtraPrevStart.end() - 1);
+    for (const auto& e : *extra)
+    {
+      this->ExtraNext[fillNext[e.first]++] = e.second;
+      this->ExtraPrev[fillPrev[e.second]++] = e.first;
+    }
+  }
+
   // Kahn's algorithm, ready cells taken by power distance.
   using Entry = std::pair<float, int32_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> ready;
@@ -141,6 +169,13 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
             next = u;
           }
         }
+        for (int32_t e = this->ExtraPrevStart[c]; e < this->ExtraPrevStart[c + 1] && next < 0; ++e)
+        {
+          if (!done[this->ExtraPrev[e]])
+          {
+            next = this->ExtraPrev[e];
+          }
+        }
         if (next < 0)
         {
           break;  // cannot happen while c waits; guard against it anyway
@@ -157,6 +192,14 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
         {
           const int32_t u = nb[4 * d + k];
           if ((this->Behind[d] & (1u << (4 + k))) && !done[u] && this->Visit[u] == stamp)
+          {
+            next = u;
+          }
+        }
+        for (int32_t e = this->ExtraPrevStart[d]; e < this->ExtraPrevStart[d + 1] && next < 0; ++e)
+        {
+          const int32_t u = this->ExtraPrev[e];
+          if (!done[u] && this->Visit[u] == stamp)
           {
             next = u;
           }
@@ -184,6 +227,14 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
         {
           ready.emplace(this->Keys[u], u);
         }
+      }
+    }
+    for (int32_t e = this->ExtraNextStart[t]; e < this->ExtraNextStart[t + 1]; ++e)
+    {
+      const int32_t u = this->ExtraNext[e];
+      if (--this->InDegree[u] == 0 && !done[u])
+      {
+        ready.emplace(this->Keys[u], u);
       }
     }
   }

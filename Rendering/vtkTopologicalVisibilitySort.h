@@ -8,11 +8,15 @@
  * view: if the eye lies on B's side of the face plane, B is in front of A.
  * The relations form a directed graph; a topological order of it is a
  * correct visibility order for every ray that stays inside the mesh, for
- * any mesh, Delaunay or not, convex or not.  Cells that are not related by
- * the graph (across empty space in a non-convex or disconnected mesh) are
- * taken in order of the power distance of their circumscribing spheres,
- * which is the choice among the ready cells (a priority queue), so that
- * the order degrades gracefully where adjacency says nothing.
+ * any mesh, Delaunay or not, convex or not.  Rays that leave the mesh and
+ * enter it again (non-convex or disconnected meshes) add relations that
+ * adjacency cannot give: TetFlow's renderer finds them for every pixel
+ * (the boundary faces each pixel's ray crosses, in depth order: the cell
+ * left before a gap precedes the cell entered after it, as in the exact
+ * XMPVO of Cook et al., sampled at the pixels) and passes them with
+ * SetRayConstraints().  With them the order is exact for every pixel.
+ * Among the cells that are ready, the one nearest by the power distance of
+ * its circumscribing sphere goes first (a priority queue).
  *
  * Cycles (possible in non-Delaunay meshes for some views) are detected:
  * when no cell is ready but cells remain, a cycle is found by walking back
@@ -38,6 +42,9 @@ public:
 
   void ComputeOrder(const tetflow::PreparedMesh& mesh, const tetflow::ViewPoint& view,
     std::vector<int32_t>& frontToBack) override;
+#ifndef __VTK_WRAP__
+  bool UsesRayConstraints() const override { return true; }
+#endif
 
 protected:
   vtkTopologicalVisibilitySort() = default;
@@ -49,6 +56,8 @@ private:
   std::vector<int32_t> InDegree;
   std::vector<int32_t> ByKey;
   std::vector<int32_t> Visit;
+  // Ray constraints as adjacency lists (CSR): successors and predecessors.
+  std::vector<int32_t> ExtraNextStart, ExtraNext, ExtraPrevStart, ExtraPrev;
 
   vtkTopologicalVisibilitySort(const vtkTopologicalVisibilitySort&) = delete;
   void operator=(const vtkTopologicalVisibilitySort&) = delete;

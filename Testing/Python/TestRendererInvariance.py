@@ -1,5 +1,6 @@
 """Partitioning is invisible: R = 2, 5, 16, 36 and 64 renderer boards (kd-tree
-and slabs) give the R = 1 image to within 1/255 per channel, on real data,
+and slabs) give the R = 1 image to within 1/255 per channel (in fact 1e-5),
+on real data,
 from an oblique perspective view and from axis-aligned parallel views
 (whose rays run exactly along the split planes of the other axes)."""
 
@@ -50,5 +51,6 @@ for label, cam in views.items():
         for R in (2, 5, 16, 36, 64):
             img, f = render(cam, R, method)
             d = float(np.abs(img - base).max())
-            check(d <= 1.0 / 255, "%s %s, %s R=%d: max difference %.2e <= 1/255 (balance %.2f, replication %.2f)"
+            # The contract is 1/255; the exact clipping gives rounding only.
+            check(d <= 1e-5, "%s %s, %s R=%d: max difference %.2e <= 1e-5 (balance %.2f, replication %.2f)"
                   % (name, label, ("kd-tree", "slabs")[method], R, d, f.GetLoadBalance(), f.GetReplicationFactor()))
