@@ -7,7 +7,8 @@ set(tetflow_python_files
   demo.py
   io.py
   scene.py
-  bench.py)
+  bench.py
+  estimate.py)
 foreach (file IN LISTS tetflow_python_files)
   configure_file("tetflow/${file}"
     "${CMAKE_BINARY_DIR}/${tetflow_python_destination}/tetflow/${file}" COPYONLY)

@@ -288,6 +288,13 @@ def build_parser():
     b.add_argument("--frames", type=int, default=3)
     b.add_argument("--mappers", default="tetflow,raycast,projected,zsweep")
     b.add_argument("--json", help="write the results as JSON")
+    e = sub.add_parser("estimate", help="the paper's PixelFlow performance estimate")
+    e.add_argument("--preset", default="pixelflow")
+    e.add_argument("--boards", type=int, required=True)
+    e.add_argument("--size", default="1280x1024")
+    e.add_argument("--tets", type=int)
+    e.add_argument("--triangles-per-tet", type=finite("--triangles-per-tet"))
+    e.add_argument("--json", action="store_true", help="print JSON")
     for p in sub.choices.values():
         p.error = parser.error
     return parser
@@ -302,10 +309,13 @@ def main(argv=None):
         parser = build_parser()
         args = parser.parse_args(argv)
         if args.command is None:
-            raise TetFlowError("a command is required: render or bench (see tetflow --help)")
+            raise TetFlowError("a command is required: render, bench or estimate (see tetflow --help)")
         args.size = parse_size(args.size)
         if args.command == "render":
             return cmd_render(args)
+        if args.command == "estimate":
+            from .estimate import cmd_estimate
+            return cmd_estimate(args)
         if args.command == "bench":
             from .bench import cmd_bench
             return cmd_bench(args)

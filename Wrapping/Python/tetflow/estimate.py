@@ -1,0 +1,98 @@
+"""tetflow estimate: the paper's PixelFlow performance model (Section 5).
+
+Equation (1): a layer of W x H pixels at 5 bytes a pixel (6.25 MiB at
+1280x1024) crosses the composition network, of which a sequential send to
+one shader board uses half, 5.96 GiB/s: 0.001 s.  All R layers: R times
+that, 27 frames/s for 36 boards.  Equation (2): a renderer sustains 2
+million triangles/s, halved for alpha compositing, so 1 million / T
+tetrahedra/s, T triangles a tetrahedron.  Equation (3): R times that.
+
+The paper's own arithmetic is not consistent: its class percentages (34 %
+class 1 with 3 triangles, 64 % class 2 with 4, 1 % class 3 with 2, 0 % class
+4 with 1) give 3.60 triangles a tetrahedron; its text says 3.64; its
+equation (2) (277,777 = 10^6 / 3.6) uses 3.60, and its equation (3) (9.9
+million = 36 * 10^6 / 3.64) uses 3.64.  The estimate uses 3.60 unless
+--triangles-per-tet says otherwise, and reports both.
+"""
+
+import json
+import sys
+
+from .io import TetFlowError
+
+PIXELFLOW = {
+    "bytes_per_pixel": 5.0,                  # 6.25 MiB for 1280x1024 (eq. 1)
+    "link_bytes_per_s": 5.96 * 2 ** 30,      # half of the 2 x 5.96 GB/s network (one receiver)
+    "triangles_per_s_per_board": 2.0e6,      # Eyles et al. (1997)
+    "alpha_compositing_slowdown": 2.0,
+    "class_percent": {1: 34.0, 2: 64.0, 3: 1.0, 4: 0.0},
+    "triangles_of_class": {1: 3, 2: 4, 3: 2, 4: 1},
+    "paper_triangles_per_tet": 3.64,
+    "sort_cells_per_s_workstation": 109570.0,  # quicksort, PA-RISC 7200, 70,125 cells
+    "sort_speedup_dual_pa8000": 3.0,
+    "boards_per_chassis": 9,
+}
+
+
+def pixelflow_estimate(boards, width, height, tets=None, triangles_per_tet=None, p=PIXELFLOW):
+    if boards < 1 or boards > 100000:
+        raise TetFlowError("--boards must be between 1 and 100000, not %d" % boards)
+    from_classes = sum(p["class_percent"][c] * p["triangles_of_class"][c] for c in range(1, 5)) / 100.0
+    t = triangles_per_tet if triangles_per_tet is not None else from_classes
+    if not (t > 0):
+        raise TetFlowError("--triangles-per-tet must be positive, not %s" % t)
+    layer = width * height * p["bytes_per_pixel"] / p["link_bytes_per_s"]
+    composite = boards * layer
+    per_board = p["triangles_per_s_per_board"] / p["alpha_compositing_slowdown"] / t
+    total = per_board * boards
+    sort_rate = p["sort_cells_per_s_workstation"] * p["sort_speedup_dual_pa8000"]
+    out = {
+        "preset": "pixelflow",
+        "boards": boards,
+        "size": [width, height],
+        "layer_bytes": width * height * p["bytes_per_pixel"],
+        "layer_transfer_s": layer,
+        "composite_s": composite,
+        "composite_fps": 1.0 / composite,
+        "triangles_per_tet": t,
+        "triangles_per_tet_from_class_percentages": from_classes,
+        "triangles_per_tet_paper_text": p["paper_triangles_per_tet"],
+        "tets_per_s_per_board": per_board,
+        "tets_per_s": total,
+        "tets_per_s_per_chassis": per_board * p["boards_per_chassis"],
+        "sort_cells_per_s_per_board": sort_rate,
+        "sort_keeps_up": sort_rate >= per_board,
+        "notes": [
+            "the paper's class percentages give %.2f triangles a tetrahedron; its text says %.2f; its "
+            "equation (2) uses 3.60 (277,777 tets/s) and its equation (3) 3.64 (9.9 million)"
+            % (from_classes, p["paper_triangles_per_tet"]),
+        ],
+    }
+    if tets is not None:
+        if tets < 1:
+            raise TetFlowError("--tets must be positive, not %d" % tets)
+        geometry = total / tets
+        out.update({"tets": tets, "geometry_fps": geometry, "fps": min(geometry, out["composite_fps"]),
+                    "bottleneck": "geometry" if geometry < out["composite_fps"] else "compositing"})
+    return out
+
+
+def cmd_estimate(args):
+    if args.preset != "pixelflow":
+        raise TetFlowError("unknown preset '%s' (available: pixelflow)" % args.preset)
+    w, h = args.size
+    est = pixelflow_estimate(args.boards, w, h, args.tets, args.triangles_per_tet)
+    if args.json:
+        json.dump(est, sys.stdout, indent=2, sort_keys=True)
+        sys.stdout.write("\n")
+    else:
+        print("PixelFlow, %d boards, %dx%d:" % (est["boards"], w, h))
+        print("  layer transfer  %.6f s (%.2f MiB)" % (est["layer_transfer_s"], est["layer_bytes"] / 2 ** 20))
+        print("  compositing     %.4f s a frame, %.1f frames/s" % (est["composite_s"], est["composite_fps"]))
+        print("  rendering       %.0f tets/s a board, %.3g tets/s in all (%.2f triangles a tet)" % (
+            est["tets_per_s_per_board"], est["tets_per_s"], est["triangles_per_tet"]))
+        if "fps" in est:
+            print("  %d tets: %.1f frames/s (%s bound)" % (est["tets"], est["fps"], est["bottleneck"]))
+        for n in est["notes"]:
+            print("  note:", n)
+    return 0
