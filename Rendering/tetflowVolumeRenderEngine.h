@@ -12,6 +12,7 @@
 
 #include "vtkSmartPointer.h"
 
+#include <algorithm>
 #include <functional>
 #include <memory>
 #include <string>
@@ -54,6 +55,15 @@ public:
   std::vector<FrameStatistics> BoardStats;
   /** Front-to-back order of the boards in the last frame. */
   std::vector<int> BoardOrder;
+  /** Board r's layer of the last frame (width * height * 4 floats), or
+   *  null; with one board there is no separate layer (it is the image). */
+  const float* Layer(int r) const
+  {
+    const size_t n = this->Layers.size() / std::max<size_t>(1, this->BoardStats.size());
+    return (this->BoardStats.size() > 1 && r >= 0 && r < static_cast<int>(this->BoardStats.size()))
+      ? &this->Layers[n * r]
+      : nullptr;
+  }
   /** Region boxes (6 per board) of the partition in use. */
   std::vector<double> RegionBoxes;
   double LoadBalance = 1.0, ReplicationFactor = 1.0;

@@ -273,6 +273,35 @@ double vtkCompositionNetworkImageFilter::GetBoardTime(int r)
     : 0.0;
 }
 
+bool vtkCompositionNetworkImageFilter::GetLayer(int board, vtkImageData* image)
+{
+  vtkImageData* output = this->GetOutput();
+  vtkDataArray* composite = output ? output->GetPointData()->GetScalars() : nullptr;
+  const int boards = static_cast<int>(this->Engine->BoardStats.size());
+  if (!image || !composite || board < 0 || board >= boards)
+  {
+    return false;
+  }
+  const int w = this->Size[0], h = this->Size[1];
+  image->SetDimensions(w, h, 1);
+  vtkNew<vtkFloatArray> rgba;
+  rgba->SetName("RGBA");
+  rgba->SetNumberOfComponents(4);
+  rgba->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
+  const float* layer = this->Engine->Layer(board);
+  if (layer)
+  {
+    std::copy(layer, layer + 4 * static_cast<size_t>(w) * h, rgba->GetPointer(0));
+  }
+  else
+  {
+    rgba->DeepCopy(composite);
+    rgba->SetName("RGBA");
+  }
+  image->GetPointData()->SetScalars(rgba);
+  return true;
+}
+
 vtkIdType vtkCompositionNetworkImageFilter::GetNumberOfTetrahedra()
 {
   return this->Engine->Stats.Tetrahedra;

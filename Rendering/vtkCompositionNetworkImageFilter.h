@@ -32,6 +32,7 @@
 #include <string>
 
 class vtkCamera;
+class vtkImageData;
 class vtkMatrix4x4;
 class vtkTetrahedralMeshPreprocessor;
 class vtkVolumeProperty;
@@ -140,6 +141,10 @@ public:
   int GetBoardOrder(int i);
   vtkIdType GetBoardFragments(int board);
   double GetBoardTime(int board);
+  /** Copies board r's layer of the last frame (premultiplied RGBA, like the
+   *  output) into image; with one board that is the output itself.  False
+   *  if there is no such board. */
+  bool GetLayer(int board, vtkImageData* image);
   /** Time of the last preprocessing (step I), seconds; 0 when cached. */
   vtkGetMacro(PreprocessTime, double);
   ///@}

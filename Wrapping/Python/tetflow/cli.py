@@ -202,6 +202,31 @@ def write_png(path, rgb):
             os.unlink(tmp)
 
 
+def write_layers(path, f):
+    """One multi-part OpenEXR file: a part per board layer, then the composite;
+    the composite's comments give the boards' compositing order."""
+    import tetflow
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    from .io import _ErrorCatcher
+    writer = tetflow.vtkMultiPartEXRWriter()
+    writer.SetFileName(path)
+    images = []
+    boards = f.GetNumberOfRenderers()
+    for r in range(boards):
+        image = vtkImageData()
+        if not f.GetLayer(r, image):
+            raise TetFlowError("%s: board %d has no layer" % (path, r))
+        images.append(image)
+        writer.AddPart("board %d" % r, image)
+    order = ",".join(str(f.GetBoardOrder(i)) for i in range(boards))
+    writer.AddPart("composite", f.GetOutput(), "front-to-back board order: " + order)
+    catcher = _ErrorCatcher(writer)
+    ok = writer.Write()
+    catcher.check(path)
+    if not ok:
+        raise TetFlowError("%s: could not be written" % path)
+
+
 def write_json(path, data):
     tmp = atomic_output(path)
     try:
@@ -220,11 +245,9 @@ def cmd_render(args):
     from .scene import composite_over
     if args.renderers < 1 or args.renderers > 4096:
         raise TetFlowError("--renderers must be between 1 and 4096, not %d" % args.renderers)
-    if args.layers:
-        raise TetFlowError("--layers: OpenEXR layer output is not implemented yet")
     if args.mpi:
         raise TetFlowError("--mpi: distributed rendering is not implemented yet")
-    for out in [args.output] + ([args.report] if args.report else []):
+    for out in [args.output] + [x for x in (args.report, args.layers) if x]:
         d = os.path.dirname(os.path.abspath(out))
         if not os.path.isdir(d):
             raise TetFlowError("%s: the directory does not exist" % out)
@@ -236,6 +259,8 @@ def cmd_render(args):
     w, h = args.size
     rgba = numpy_support.vtk_to_numpy(f.GetOutput().GetPointData().GetScalars()).reshape(h, w, 4)
     rgb = composite_over(rgba, args.background)
+    if args.layers:
+        write_layers(args.layers, f)
     write_png(args.output, np.ascontiguousarray(rgb))
     if args.report:
         write_json(args.report, statistics(f, pre, time.time() - start))
