@@ -68,6 +68,7 @@ bool VolumeRenderEngine::PreparePartition(std::string& error)
 {
   const int R = this->NumberOfRenderers;
   if (this->BoardsFor == R && this->BoardsMethod == this->PartitionMethod &&
+    this->BoardsCost == this->PartitionCost &&
     this->BoardsTime == this->PreparedTime && !this->Boards.empty())
   {
     return true;
@@ -77,6 +78,7 @@ bool VolumeRenderEngine::PreparePartition(std::string& error)
   partition->SetInputData(this->PreparedInput);
   partition->SetNumberOfRegions(R);
   partition->SetMethod(this->PartitionMethod);
+  partition->SetCostModel(this->PartitionCost);
   partition->Update();
   vtkMultiBlockDataSet* blocks = partition->GetOutput();
   if (!blocks || static_cast<int>(blocks->GetNumberOfBlocks()) != R)
@@ -108,6 +110,7 @@ bool VolumeRenderEngine::PreparePartition(std::string& error)
   this->ReplicationFactor = partition->GetReplicationFactor();
   this->BoardsFor = R;
   this->BoardsMethod = this->PartitionMethod;
+  this->BoardsCost = this->PartitionCost;
   this->BoardsTime = this->PreparedTime;
   return true;
 }

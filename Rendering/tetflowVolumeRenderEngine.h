@@ -51,6 +51,7 @@ public:
   /** Renderer boards (regions of vtkObjectSpacePartitioner), 1..4096. */
   int NumberOfRenderers = 1;
   int PartitionMethod = 0;  // vtkObjectSpacePartitioner::KD_TREE or SLABS
+  int PartitionCost = 1;    // vtkObjectSpacePartitioner::COST_CELLS or COST_AREA
   /** Per-board statistics of the last frame (one entry when unpartitioned). */
   std::vector<FrameStatistics> BoardStats;
   /** Front-to-back order of the boards in the last frame. */
@@ -88,7 +89,7 @@ private:
   bool PreparePartition(std::string& error);
   int SortFor(const PreparedMesh& mesh);
   std::vector<std::unique_ptr<PreparedMesh>> Boards;
-  int BoardsFor = 0, BoardsMethod = -1;
+  int BoardsFor = 0, BoardsMethod = -1, BoardsCost = -1;
   vtkMTimeType BoardsTime = 0;
   std::vector<float> Layers;
   ProjectedTetrahedraRasterizer Rasterizer;

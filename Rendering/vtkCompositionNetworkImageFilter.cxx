@@ -234,6 +234,7 @@ int vtkCompositionNetworkImageFilter::RequestData(
   this->Engine->Method = static_cast<tetflow::SortMethod>(this->SortMethod);
   this->Engine->NumberOfRenderers = this->NumberOfRenderers;
   this->Engine->PartitionMethod = this->PartitionMethod;
+  this->Engine->PartitionCost = this->PartitionCost;
   this->UpdateProgress(0.3);
   this->Engine->SetProgress([this](double p) { this->UpdateProgress(0.3 + 0.7 * p); });
   const bool rendered = this->Engine->Render(this->VolumeProperty, camera, this->ModelMatrix, w, h, nullptr,
@@ -264,6 +265,12 @@ vtkIdType vtkCompositionNetworkImageFilter::GetBoardFragments(int r)
 {
   return (r >= 0 && r < static_cast<int>(this->Engine->BoardStats.size()))
     ? this->Engine->BoardStats[r].Fragments
+    : 0;
+}
+vtkIdType vtkCompositionNetworkImageFilter::GetBoardTetrahedra(int r)
+{
+  return (r >= 0 && r < static_cast<int>(this->Engine->BoardStats.size()))
+    ? this->Engine->BoardStats[r].RenderedTetrahedra
     : 0;
 }
 double vtkCompositionNetworkImageFilter::GetBoardTime(int r)

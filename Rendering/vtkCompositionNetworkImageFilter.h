@@ -102,6 +102,15 @@ public:
   ///@}
 
   ///@{
+  /** The partition's cost model: vtkObjectSpacePartitioner::COST_CELLS
+   *  (balances tetrahedra a board, what a geometry-bound board like
+   *  PixelFlow's needs) or COST_AREA (default: balances fragments, what
+   *  TetFlow's software boards spend their time on). */
+  vtkSetClampMacro(PartitionCost, int, 0, 1);
+  vtkGetMacro(PartitionCost, int);
+  ///@}
+
+  ///@{
   /** Visibility sort: SORT_AUTOMATIC (default), SORT_CIRCUMSPHERE,
    *  SORT_TOPOLOGICAL or SORT_CENTROID. */
   vtkSetClampMacro(SortMethod, int, SORT_AUTOMATIC, SORT_CENTROID);
@@ -140,6 +149,7 @@ public:
   double GetReplicationFactor();
   int GetBoardOrder(int i);
   vtkIdType GetBoardFragments(int board);
+  vtkIdType GetBoardTetrahedra(int board);
   double GetBoardTime(int board);
   /** Copies board r's layer of the last frame (premultiplied RGBA, like the
    *  output) into image; with one board that is the output itself.  False
@@ -168,6 +178,7 @@ protected:
   int Size[2] = { 512, 512 };
   int NumberOfRenderers = 1;
   int PartitionMethod = 0;
+  int PartitionCost = 1;
   int SortMethod = SORT_AUTOMATIC;
   bool ResetClippingRange = true;
   double PreprocessTime = 0.0;

@@ -45,3 +45,27 @@ for args in (["--boards", "0"], ["--boards", "36", "--size", "0x0"], ["--preset"
     rc, out, err = estimate(*args)
     check(rc == 2 and err.startswith("tetflow: error: ") and len(err.strip().splitlines()) == 1,
           "estimate %s: one-line error, exit 2" % " ".join(args))
+
+# From a measured render: PixelFlow's frame for that dataset, view and partition.
+import os
+import tempfile
+from tetflow_testing import DATA
+
+with tempfile.TemporaryDirectory() as tmp:
+    report = os.path.join(tmp, "r.json")
+    p = subprocess.run([sys.executable, "-m", "tetflow.cli", "render", os.path.join(DATA, "spx", "spx.off"), "-o",
+                        os.path.join(tmp, "r.png"), "--renderers", "4", "--size", "320x240", "--report", report],
+                       capture_output=True, text=True, timeout=300)
+    check(p.returncode == 0, "render with a report (%s)" % p.stderr.strip())
+    r = json.load(open(report))
+    rc, out, err = estimate("--from-report", report, "--json")
+    check(rc == 0, "estimate --from-report runs (%s)" % err.strip())
+    e = json.loads(out)
+    check(e["boards"] == 4 and e["size"] == [320, 240] and e["board_tetrahedra"] == r["board_tetrahedra"],
+          "the report's boards, size and per-board tetrahedra are used")
+    slowest = max(r["board_tetrahedra"]) / (1e6 / r["triangles_per_tet"])
+    check(abs(e["geometry_s"] - slowest) < 1e-12 and abs(e["fps"] - 1 / max(slowest, e["composite_s"])) < 1e-9,
+          "frame = the slower of the busiest board (%.4f s) and compositing (%.5f s): %.1f frames/s"
+          % (slowest, e["composite_s"], e["fps"]))
+    rc, out, err = estimate("--from-report", os.path.join(tmp, "r.png"))
+    check(rc == 2 and "not a tetflow render report" in err, "a file that is not a report: an error")

@@ -119,6 +119,49 @@ def time_mapper(kind, tets, prop, size, frames):
     return result
 
 
+def boards_sweep(label, tets, prop, size, frames, boards_list, cost=1):
+    """Frame time, replication, balance and PixelFlow's frame rate against
+    the number of renderer boards (the image filter, no window)."""
+    import tetflow
+    from .estimate import PIXELFLOW, pixelflow_estimate
+    from .scene import make_camera
+    rows = []
+    n = tets.GetNumberOfCells()
+    print("%s: %d tetrahedra at %dx%d, boards sweep, partition balanced by %s"
+          % (label, n, size[0], size[1], ("cells", "projected area")[cost]))
+    print("  %6s %10s %12s %12s %12s %14s" % ("boards", "s/frame", "tets drawn/n", "balance", "max/mean", "PixelFlow f/s"))
+    for R in boards_list:
+        f = tetflow.vtkCompositionNetworkImageFilter()
+        f.SetInputData(tets)
+        f.SetVolumeProperty(prop)
+        f.SetSize(*size)
+        f.SetNumberOfRenderers(R)
+        f.SetPartitionCost(cost)
+        cam = make_camera(tets.GetBounds(), size[0], size[1], 30, 20, 1.3)
+        f.SetCamera(cam)
+        f.Update()  # warm-up: partition and caches
+        times = []
+        for _ in range(frames):
+            cam.Azimuth(360.0 / frames)
+            t0 = time.perf_counter()
+            f.Update()
+            times.append(time.perf_counter() - t0)
+        drawn = [f.GetBoardTetrahedra(r) for r in range(R)]
+        tri = f.GetNumberOfTriangles() / max(1, sum(f.GetClassCount(c) for c in range(1, 5)))
+        est = pixelflow_estimate(R, size[0], size[1], None, tri)
+        slowest = max(drawn) / est["tets_per_s_per_board"]
+        row = {"boards": R, "seconds_per_frame": sum(times) / len(times),
+               "replication": sum(drawn) / max(1, f.GetNumberOfTetrahedra()),
+               "load_balance_cost": f.GetLoadBalance(),
+               "load_balance_tets": max(drawn) / (sum(drawn) / R) if sum(drawn) else 1.0,
+               "pixelflow_fps": 1.0 / max(slowest, est["composite_s"])}
+        rows.append(row)
+        print("  %6d %10.4f %12.3f %12.3f %12.3f %14.1f" % (R, row["seconds_per_frame"], row["replication"],
+              row["load_balance_cost"], row["load_balance_tets"], row["pixelflow_fps"]))
+        sys.stdout.flush()
+    return {"dataset": label, "tetrahedra": n, "size": list(size), "boards_sweep": rows}
+
+
 def cmd_bench(args):
     if not os.environ.get("DISPLAY") and not os.environ.get("TETFLOW_BENCH_NO_XVFB"):
         # Debian's VTK renders through X only: run ourselves inside Xvfb.
@@ -136,6 +179,25 @@ def cmd_bench(args):
         if k not in MAPPERS:
             raise TetFlowError("unknown mapper '%s' (choose from %s)" % (k, ", ".join(MAPPERS)))
     results = []
+    if args.boards:
+        try:
+            boards_list = [int(b) for b in args.boards.split(",") if b.strip()]
+        except ValueError:
+            boards_list = []
+        if not boards_list or any(b < 1 or b > 4096 for b in boards_list):
+            raise TetFlowError("--boards takes a list like 1,2,4,16,64 (each 1..4096), not '%s'" % args.boards)
+        for name in (args.inputs or ["post"]):
+            label, tets = load(name)
+            arr = tets.GetPointData().GetScalars() or tets.GetCellData().GetScalars()
+            b = tets.GetBounds()
+            diag = math.sqrt((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) or 1.0
+            results.append(boards_sweep(label, tets, make_property(arr.GetRange(), None, None, diag / 10.0),
+                                        args.size, args.frames, boards_list,
+                                        0 if args.partition_cost == "cells" else 1))
+        if args.json:
+            from .cli import write_json
+            write_json(args.json, {"results": results})
+        return 0
     for name in (args.inputs or DEFAULT):
         label, tets = load(name)
         arr = tets.GetPointData().GetScalars() or tets.GetCellData().GetScalars()

@@ -141,6 +141,8 @@ def prepare(args, progress):
     f.SetSize(w, h)
     f.SetSortMethod({"auto": 0, "circumsphere": 1, "topological": 2, "centroid": 3}[args.sort])
     f.SetNumberOfRenderers(getattr(args, "renderers", 1))
+    f.SetPartitionMethod(0 if getattr(args, "partition", "kdtree") == "kdtree" else 1)
+    f.SetPartitionCost(0 if getattr(args, "partition_cost", "area") == "cells" else 1)
     return data, pre, tets, f, prop, cam
 
 
@@ -172,6 +174,8 @@ def statistics(f, pre, seconds):
         "replication_factor": f.GetReplicationFactor(),
         "board_order": [f.GetBoardOrder(i) for i in range(f.GetNumberOfRenderers())],
         "board_fragments": [f.GetBoardFragments(r) for r in range(f.GetNumberOfRenderers())],
+        "board_tetrahedra": [f.GetBoardTetrahedra(r) for r in range(f.GetNumberOfRenderers())],
+        "size": [f.GetSize()[0], f.GetSize()[1]],
         "board_seconds": [f.GetBoardTime(r) for r in range(f.GetNumberOfRenderers())],
     }
 
@@ -302,6 +306,9 @@ def build_parser():
     add_view_options(r)
     r.add_argument("-o", "--output", required=True, help="output PNG")
     r.add_argument("--renderers", type=int, default=1)
+    r.add_argument("--partition", choices=["kdtree", "slabs"], default="kdtree")
+    r.add_argument("--partition-cost", choices=["cells", "area"], default="area",
+                   help="balance the boards by tetrahedra or by projected area (default)")
     r.add_argument("--layers", help="multi-part OpenEXR of the board layers")
     r.add_argument("--report", help="JSON statistics")
     r.add_argument("--mpi", action="store_true")
@@ -313,9 +320,12 @@ def build_parser():
     b.add_argument("--frames", type=int, default=3)
     b.add_argument("--mappers", default="tetflow,raycast,projected,zsweep")
     b.add_argument("--json", help="write the results as JSON")
+    b.add_argument("--boards", help="instead, sweep the number of renderer boards, e.g. 1,2,4,8,16,36,64")
+    b.add_argument("--partition-cost", choices=["cells", "area"], default="area")
     e = sub.add_parser("estimate", help="the paper's PixelFlow performance estimate")
     e.add_argument("--preset", default="pixelflow")
-    e.add_argument("--boards", type=int, required=True)
+    e.add_argument("--boards", type=int)
+    e.add_argument("--from-report", help="a JSON report of tetflow render: PixelFlow for that dataset and view")
     e.add_argument("--size", default="1280x1024")
     e.add_argument("--tets", type=int)
     e.add_argument("--triangles-per-tet", type=finite("--triangles-per-tet"))

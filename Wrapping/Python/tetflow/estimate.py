@@ -77,21 +77,52 @@ def pixelflow_estimate(boards, width, height, tets=None, triangles_per_tet=None,
     return out
 
 
+def from_report(path, triangles_per_tet=None, p=PIXELFLOW):
+    """PixelFlow's frame for a measured render: each board renders the
+    tetrahedra TetFlow's board rendered, at the preset's rate, with the
+    report's own triangles per tetrahedron (its class histogram); the
+    frame takes the slowest board or the compositing, whichever is longer
+    (they overlap, the paper's Section 4)."""
+    try:
+        with open(path) as f:
+            report = json.load(f)
+        tets = [int(t) for t in report["board_tetrahedra"]]
+        width, height = report["size"]
+        t = triangles_per_tet if triangles_per_tet is not None else float(report["triangles_per_tet"])
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        raise TetFlowError("%s: not a tetflow render report (%s)" % (path, e))
+    est = pixelflow_estimate(len(tets), width, height, None, t, p)
+    slowest = max(tets) / est["tets_per_s_per_board"]
+    est.update({"from_report": path, "board_tetrahedra": tets, "geometry_s": slowest,
+                "fps": 1.0 / max(slowest, est["composite_s"]),
+                "bottleneck": "geometry" if slowest > est["composite_s"] else "compositing",
+                "load_balance": max(tets) / (sum(tets) / len(tets))})
+    return est
+
+
 def cmd_estimate(args):
     if args.preset != "pixelflow":
         raise TetFlowError("unknown preset '%s' (available: pixelflow)" % args.preset)
     w, h = args.size
-    est = pixelflow_estimate(args.boards, w, h, args.tets, args.triangles_per_tet)
+    if args.from_report:
+        est = from_report(args.from_report, args.triangles_per_tet)
+    elif args.boards is None:
+        raise TetFlowError("estimate needs --boards N (or --from-report FILE)")
+    else:
+        est = pixelflow_estimate(args.boards, w, h, args.tets, args.triangles_per_tet)
     if args.json:
         json.dump(est, sys.stdout, indent=2, sort_keys=True)
         sys.stdout.write("\n")
     else:
-        print("PixelFlow, %d boards, %dx%d:" % (est["boards"], w, h))
+        print("PixelFlow, %d boards, %dx%d:" % (est["boards"], est["size"][0], est["size"][1]))
         print("  layer transfer  %.6f s (%.2f MiB)" % (est["layer_transfer_s"], est["layer_bytes"] / 2 ** 20))
         print("  compositing     %.4f s a frame, %.1f frames/s" % (est["composite_s"], est["composite_fps"]))
         print("  rendering       %.0f tets/s a board, %.3g tets/s in all (%.2f triangles a tet)" % (
             est["tets_per_s_per_board"], est["tets_per_s"], est["triangles_per_tet"]))
-        if "fps" in est:
+        if "board_tetrahedra" in est:
+            print("  measured boards: %d tets on the busiest (load balance %.2f): %.1f frames/s (%s bound)"
+                  % (max(est["board_tetrahedra"]), est["load_balance"], est["fps"], est["bottleneck"]))
+        elif "fps" in est:
             print("  %d tets: %.1f frames/s (%s bound)" % (est["tets"], est["fps"], est["bottleneck"]))
         for n in est["notes"]:
             print("  note:", n)
