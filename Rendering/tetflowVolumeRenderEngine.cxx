@@ -3,6 +3,7 @@
 #include "vtkCentroidVisibilitySort.h"
 #include "vtkCircumsphereVisibilitySort.h"
 #include "vtkCellData.h"
+#include "vtkCompositionNetworkSimulator.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkLayerVisibilityOrder.h"
@@ -25,6 +26,7 @@ namespace tetflow
 VolumeRenderEngine::VolumeRenderEngine()
   : Prepared(new PreparedMesh)
 {
+  this->Network = vtkSmartPointer<vtkCompositionNetworkSimulator>::New();
   this->Sorts[1] = vtkSmartPointer<vtkCircumsphereVisibilitySort>::New();
   this->Sorts[2] = vtkSmartPointer<vtkTopologicalVisibilitySort>::New();
   this->Sorts[3] = vtkSmartPointer<vtkCentroidVisibilitySort>::New();
@@ -211,8 +213,17 @@ bool VolumeRenderEngine::Render(vtkVolumeProperty* property, vtkCamera* camera,
   {
     layers[r] = &this->Layers[4 * npix * r];
   }
-  order->CompositeFrontToBack(layers, npix, rgba);
   this->BoardOrder = order->GetOrderVector();
+  std::vector<double> renderTimes(R);
+  for (int r = 0; r < R; ++r)
+  {
+    renderTimes[r] = this->BoardStats[r].TotalSeconds;
+  }
+  if (!this->Network->Run(width, height, layers, this->BoardOrder, renderTimes.data(), rgba))
+  {
+    error = "the composition network failed";
+    return false;
+  }
 
   // Totals over the boards (replicated tetrahedra count once per board).
   FrameStatistics total;

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+class vtkCompositionNetworkSimulator;
 class vtkDataArray;
 class vtkDataSet;
 class vtkTetFlowVisibilitySort;
@@ -52,6 +53,9 @@ public:
   int NumberOfRenderers = 1;
   int PartitionMethod = 0;  // vtkObjectSpacePartitioner::KD_TREE or SLABS
   int PartitionCost = 1;    // vtkObjectSpacePartitioner::COST_CELLS or COST_AREA
+  /** The composition network the layers go through (R > 1); its timeline
+   *  takes each board's measured render time as its start. */
+  vtkSmartPointer<vtkCompositionNetworkSimulator> Network;
   /** Per-board statistics of the last frame (one entry when unpartitioned). */
   std::vector<FrameStatistics> BoardStats;
   /** Front-to-back order of the boards in the last frame. */

@@ -2,6 +2,7 @@
 #include "tetflowVolumeRenderEngine.h"
 
 #include "vtkCamera.h"
+#include "vtkCompositionNetworkSimulator.h"
 #include "vtkDataSet.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -53,7 +54,7 @@ vtkTetrahedralMeshPreprocessor* vtkCompositionNetworkImageFilter::GetPreprocesso
 
 vtkMTimeType vtkCompositionNetworkImageFilter::GetMTime()
 {
-  vtkMTimeType t = this->Superclass::GetMTime();
+  vtkMTimeType t = std::max(this->Superclass::GetMTime(), this->Engine->Network->GetMTime());
   if (this->Camera)
   {
     t = std::max(t, this->Camera->GetMTime());
@@ -278,6 +279,11 @@ double vtkCompositionNetworkImageFilter::GetBoardTime(int r)
   return (r >= 0 && r < static_cast<int>(this->Engine->BoardStats.size()))
     ? this->Engine->BoardStats[r].TotalSeconds
     : 0.0;
+}
+
+vtkCompositionNetworkSimulator* vtkCompositionNetworkImageFilter::GetNetwork()
+{
+  return this->Engine->Network;
 }
 
 bool vtkCompositionNetworkImageFilter::GetLayer(int board, vtkImageData* image)

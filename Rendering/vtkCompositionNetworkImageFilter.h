@@ -32,6 +32,7 @@
 #include <string>
 
 class vtkCamera;
+class vtkCompositionNetworkSimulator;
 class vtkImageData;
 class vtkMatrix4x4;
 class vtkTetrahedralMeshPreprocessor;
@@ -151,6 +152,12 @@ public:
   vtkIdType GetBoardFragments(int board);
   vtkIdType GetBoardTetrahedra(int board);
   double GetBoardTime(int board);
+  /** The composition network the boards' layers go through (topology,
+   *  screen regions, link and compositing rates); its last timeline and
+   *  frame time (boards start sending when their measured rendering is
+   *  done). */
+  vtkCompositionNetworkSimulator* GetNetwork();
+
   /** Copies board r's layer of the last frame (premultiplied RGBA, like the
    *  output) into image; with one board that is the output itself.  False
    *  if there is no such board. */

@@ -1,4 +1,5 @@
 set(classes
+  vtkCompositionNetworkSimulator
   vtkLayerVisibilityOrder
   vtkMultiPartEXRReader
   vtkMultiPartEXRWriter)

@@ -13,6 +13,7 @@ import time
 from .io import TetFlowError, atomic_output, read_dataset, run
 
 MAX_SIDE = 16384
+TOPOLOGIES = ["sequential-send", "linear-chain", "binary-tree", "binary-swap", "direct-send"]
 
 
 class _Parser(argparse.ArgumentParser):
@@ -143,6 +144,7 @@ def prepare(args, progress):
     f.SetNumberOfRenderers(getattr(args, "renderers", 1))
     f.SetPartitionMethod(0 if getattr(args, "partition", "kdtree") == "kdtree" else 1)
     f.SetPartitionCost(0 if getattr(args, "partition_cost", "area") == "cells" else 1)
+    f.GetNetwork().SetTopology(TOPOLOGIES.index(getattr(args, "topology", "sequential-send")))
     return data, pre, tets, f, prop, cam
 
 
@@ -177,6 +179,7 @@ def statistics(f, pre, seconds):
         "board_tetrahedra": [f.GetBoardTetrahedra(r) for r in range(f.GetNumberOfRenderers())],
         "size": [f.GetSize()[0], f.GetSize()[1]],
         "board_seconds": [f.GetBoardTime(r) for r in range(f.GetNumberOfRenderers())],
+        "network": json.loads(f.GetNetwork().GetTimelineJSON()) if f.GetNumberOfRenderers() > 1 else None,
     }
 
 
@@ -307,6 +310,8 @@ def build_parser():
     r.add_argument("-o", "--output", required=True, help="output PNG")
     r.add_argument("--renderers", type=int, default=1)
     r.add_argument("--partition", choices=["kdtree", "slabs"], default="kdtree")
+    r.add_argument("--topology", choices=TOPOLOGIES, default="sequential-send",
+                   help="composition network the board layers go through")
     r.add_argument("--partition-cost", choices=["cells", "area"], default="area",
                    help="balance the boards by tetrahedra or by projected area (default)")
     r.add_argument("--layers", help="multi-part OpenEXR of the board layers")
