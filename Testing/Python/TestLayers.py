@@ -29,5 +29,10 @@ with tempfile.TemporaryDirectory() as tmp:
         e = run(sys.executable, EXAMPLE, exr, os.path.join(tmp, "sheet.png"))
         check(e.returncode == 0, "R=%d: the example composites the layers back (%s)" % (boards, e.stdout.strip().splitlines()[-1]))
         os.unlink(exr)
+    chart = os.path.join(tmp, "timeline.png")
+    p = run(sys.executable, "-m", "tetflow.cli", "render", "demo", "-o", png, "--renderers", "6",
+            "--topology", "binary-swap", "--timeline", chart)
+    with open(chart, "rb") as f:
+        check(p.returncode == 0 and f.read(8) == b"\x89PNG\r\n\x1a\n", "timeline chart written (%s)" % p.stderr.strip())
     p = run(sys.executable, "-m", "tetflow.cli", "render", "demo", "-o", png, "--layers", os.path.join(tmp, "no", "x.exr"))
     check(p.returncode == 2 and p.stderr.startswith("tetflow: error:"), "layers into a missing directory: an error")

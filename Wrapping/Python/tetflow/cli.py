@@ -234,6 +234,38 @@ def write_layers(path, f):
         raise TetFlowError("%s: could not be written" % path)
 
 
+def write_timeline(path, f):
+    """The boards' timeline (render, send, receive, composite) as a chart."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    timeline = json.loads(f.GetNetwork().GetTimelineJSON())
+    colours = {"render": "#4c72b0", "send": "#dd8452", "receive": "#55a868", "composite": "#c44e52"}
+    boards = timeline["boards"]
+    fig, ax = plt.subplots(figsize=(9, 1.2 + 0.3 * len(boards)))
+    lanes = {"render": 0.0, "send": 0.25, "receive": 0.5, "composite": 0.75}
+    for b, events in enumerate(boards):
+        for e in events:
+            ax.broken_barh([(e["start"] * 1e3, (e["end"] - e["start"]) * 1e3)], (b + lanes[e["kind"]], 0.22),
+                           color=colours[e["kind"]])
+    ax.set_yticks([b + 0.5 for b in range(len(boards))])
+    ax.set_yticklabels(["board %d" % b for b in range(len(boards))])
+    ax.set_xlabel("ms")
+    ax.set_title("%s, %d boards: frame %.2f ms, %d messages" % (timeline["topology"], len(boards),
+                                                              timeline["frame_s"] * 1e3, timeline["messages"]))
+    ax.legend(handles=[matplotlib.patches.Patch(color=c, label=k) for k, c in colours.items()],
+              loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize="small")
+    fig.tight_layout()
+    tmp = atomic_output(path)
+    try:
+        fig.savefig(tmp, format="png", dpi=90)
+        os.replace(tmp, path)
+    finally:
+        plt.close(fig)
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
 def write_json(path, data):
     tmp = atomic_output(path)
     try:
@@ -254,7 +286,7 @@ def cmd_render(args):
         raise TetFlowError("--renderers must be between 1 and 4096, not %d" % args.renderers)
     if args.mpi:
         raise TetFlowError("--mpi: distributed rendering is not implemented yet")
-    for out in [args.output] + [x for x in (args.report, args.layers) if x]:
+    for out in [args.output] + [x for x in (args.report, args.layers, args.timeline) if x]:
         d = os.path.dirname(os.path.abspath(out))
         if not os.path.isdir(d):
             raise TetFlowError("%s: the directory does not exist" % out)
@@ -271,6 +303,8 @@ def cmd_render(args):
     write_png(args.output, np.ascontiguousarray(rgb))
     if args.report:
         write_json(args.report, statistics(f, pre, time.time() - start))
+    if args.timeline:
+        write_timeline(args.timeline, f)
     return 0
 
 
@@ -316,6 +350,7 @@ def build_parser():
                    help="balance the boards by tetrahedra or by projected area (default)")
     r.add_argument("--layers", help="multi-part OpenEXR of the board layers")
     r.add_argument("--report", help="JSON statistics")
+    r.add_argument("--timeline", help="PNG chart of the boards' timeline on the composition network")
     r.add_argument("--mpi", action="store_true")
     r.add_argument("--background", type=parse_background, default=[0.0, 0.0, 0.0])
     b = sub.add_parser("bench", help="time TetFlow against VTK's mappers in one process")
