@@ -92,3 +92,14 @@ reader.Update()
 base = ns.vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars()).reshape(H, W, -1)[..., :3]
 bd = np.abs(base.astype(int) - ours.astype(int)).max(axis=2)
 check(float((bd > 1).mean()) <= 0.001, "matches the baseline within 1/255 on 99.9%% of pixels (max %d)" % bd.max())
+
+# The mapper renders through the same partition and network with R boards.
+for boards in (4, 9):
+    m = tetflow.vtkCompositionNetworkVolumeMapper()
+    m.SetInputData(grid)
+    m.SetScalarModeToUsePointFieldData()
+    m.SelectScalarArray(array)
+    m.SetNumberOfRenderers(boards)
+    many = scene(m, cam)
+    d = int(np.abs(many.astype(int) - ours.astype(int)).max())
+    check(d <= 1, "the mapper with %d boards draws the one-board image (max difference %d/255)" % (boards, d))
