@@ -13,11 +13,11 @@ import sys
 import time
 
 import numpy as np
-from vtkmodules.util import numpy_support as ns
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Testing", "Python"))
 import tetflow  # noqa: E402
-from tetflow_testing import dataset, diagonal, property_for, tetrahedralize, view_camera  # noqa: E402
+from tetflow_testing import (dataset, diagonal, property_for, tetflow_image, tetrahedralize,  # noqa: E402
+                             view_camera)
 
 parser = argparse.ArgumentParser()
 parser.add_argument("--seed", type=int, default=int(time.time()))
@@ -38,18 +38,8 @@ for case in range(args.cases):
         (float(rng.uniform(-180, 180)), float(rng.uniform(-80, 80)))
     cam = view_camera(tets, az, el, float(rng.uniform(0.8, 2.0)), parallel)
     boards, method, topology = int(rng.integers(2, 65)), int(rng.integers(0, 2)), int(rng.integers(0, 5))
-    images = []
-    for R in (1, boards):
-        f = tetflow.vtkCompositionNetworkImageFilter()
-        f.SetInputData(tets)
-        f.SetCamera(cam)
-        f.SetVolumeProperty(prop)
-        f.SetSize(W, H)
-        f.SetNumberOfRenderers(R)
-        f.SetPartitionMethod(method)
-        f.GetNetwork().SetTopology(topology)
-        f.Update()
-        images.append(ns.vtk_to_numpy(f.GetOutput().GetPointData().GetScalars()).reshape(H, W, 4).copy())
+    images = [tetflow_image(tets, prop, cam, W, H, boards=R, partition=method, topology=topology)[0]
+              for R in (1, boards)]
     d = float(np.abs(images[0] - images[1]).max())
     ok = d <= 1.0 / 255
     failures += not ok

@@ -56,6 +56,30 @@ struct TetSetup
   Affine S, T;
 };
 
+// The plane of face (a, b, c), its normal pointing away from the opposite
+// vertex o, as the ray parameter t = num / den of its crossing with the
+// pixel's ray (num = n.(a - o(i, j)), den = n.d(i, j), both affine).
+void FacePlane(const double* a, const double* b, const double* c, const double* o, const RayFrame& rf,
+  Affine& num, Affine& den)
+{
+  const double ab[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double ac[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  double n[3] = { ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2],
+    ab[0] * ac[1] - ab[1] * ac[0] };
+  if (n[0] * (o[0] - a[0]) + n[1] * (o[1] - a[1]) + n[2] * (o[2] - a[2]) > 0.0)
+  {
+    n[0] = -n[0];
+    n[1] = -n[1];
+    n[2] = -n[2];
+  }
+  num.C = n[0] * (a[0] - rf.O[0][0]) + n[1] * (a[1] - rf.O[1][0]) + n[2] * (a[2] - rf.O[2][0]);
+  num.X = -(n[0] * rf.O[0][1] + n[1] * rf.O[1][1] + n[2] * rf.O[2][1]);
+  num.Y = -(n[0] * rf.O[0][2] + n[1] * rf.O[1][2] + n[2] * rf.O[2][2]);
+  den.C = n[0] * rf.D[0][0] + n[1] * rf.D[1][0] + n[2] * rf.D[2][0];
+  den.X = n[0] * rf.D[0][1] + n[1] * rf.D[1][1] + n[2] * rf.D[2][1];
+  den.Y = n[0] * rf.D[0][2] + n[1] * rf.D[1][2] + n[2] * rf.D[2][2];
+}
+
 void SetupTet(const PreparedMesh& mesh, vtkIdType tet, const RayFrame& rf, TetSetup& ts)
 {
   const int32_t* v = &mesh.Tets[4 * tet];
@@ -63,27 +87,7 @@ void SetupTet(const PreparedMesh& mesh, vtkIdType tet, const RayFrame& rf, TetSe
     &mesh.Points[3 * v[3]] };
   for (int m = 0; m < 4; ++m)
   {
-    const double* a = p[(m + 1) % 4];
-    const double* b = p[(m + 2) % 4];
-    const double* c = p[(m + 3) % 4];
-    const double* o = p[m];
-    const double ab[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-    const double ac[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-    double n[3] = { ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2],
-      ab[0] * ac[1] - ab[1] * ac[0] };
-    if (n[0] * (o[0] - a[0]) + n[1] * (o[1] - a[1]) + n[2] * (o[2] - a[2]) > 0.0)
-    {
-      n[0] = -n[0];
-      n[1] = -n[1];
-      n[2] = -n[2];
-    }
-    // n.(a - o(i,j)) and n.d(i,j)
-    ts.Num[m].C = n[0] * (a[0] - rf.O[0][0]) + n[1] * (a[1] - rf.O[1][0]) + n[2] * (a[2] - rf.O[2][0]);
-    ts.Num[m].X = -(n[0] * rf.O[0][1] + n[1] * rf.O[1][1] + n[2] * rf.O[2][1]);
-    ts.Num[m].Y = -(n[0] * rf.O[0][2] + n[1] * rf.O[1][2] + n[2] * rf.O[2][2]);
-    ts.Den[m].C = n[0] * rf.D[0][0] + n[1] * rf.D[1][0] + n[2] * rf.D[2][0];
-    ts.Den[m].X = n[0] * rf.D[0][1] + n[1] * rf.D[1][1] + n[2] * rf.D[2][1];
-    ts.Den[m].Y = n[0] * rf.D[0][2] + n[1] * rf.D[1][2] + n[2] * rf.D[2][2];
+    FacePlane(p[(m + 1) % 4], p[(m + 2) % 4], p[(m + 3) % 4], p[m], rf, ts.Num[m], ts.Den[m]);
   }
   // Scalar gradient g from g . e_k = s_k - s_0.
   double g[3] = { 0, 0, 0 };
@@ -486,27 +490,9 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
         {
           continue;
         }
-        const double* a = &mesh.Points[3 * f[0]];
-        const double* b = &mesh.Points[3 * f[1]];
-        const double* c = &mesh.Points[3 * f[2]];
-        const double* o = &mesh.Points[3 * v[k]];
-        const double ab[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-        const double ac[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-        double n[3] = { ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2],
-          ab[0] * ac[1] - ab[1] * ac[0] };
-        if (n[0] * (o[0] - a[0]) + n[1] * (o[1] - a[1]) + n[2] * (o[2] - a[2]) > 0.0)
-        {
-          n[0] = -n[0];
-          n[1] = -n[1];
-          n[2] = -n[2];
-        }
         Affine num, den;
-        num.C = n[0] * (a[0] - rf.O[0][0]) + n[1] * (a[1] - rf.O[1][0]) + n[2] * (a[2] - rf.O[2][0]);
-        num.X = -(n[0] * rf.O[0][1] + n[1] * rf.O[1][1] + n[2] * rf.O[2][1]);
-        num.Y = -(n[0] * rf.O[0][2] + n[1] * rf.O[1][2] + n[2] * rf.O[2][2]);
-        den.C = n[0] * rf.D[0][0] + n[1] * rf.D[1][0] + n[2] * rf.D[2][0];
-        den.X = n[0] * rf.D[0][1] + n[1] * rf.D[1][1] + n[2] * rf.D[2][1];
-        den.Y = n[0] * rf.D[0][2] + n[1] * rf.D[1][2] + n[2] * rf.D[2][2];
+        FacePlane(&mesh.Points[3 * f[0]], &mesh.Points[3 * f[1]], &mesh.Points[3 * f[2]],
+          &mesh.Points[3 * v[k]], rf, num, den);
         if (area < 0.0)
         {
           std::swap(q[1], q[2]);

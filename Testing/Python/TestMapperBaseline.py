@@ -4,18 +4,14 @@ buffer, the volume is blended over the sphere).  The image is checked
 against VTK's ray caster in the same scene (it honours the depth buffer
 too) and against the committed baseline."""
 
-import os
-import sys
 
 import numpy as np
 import vtk
-from vtkmodules.util import numpy_support as ns
 
 import tetflow
-from tetflow_testing import (check, dataset, diagonal, property_for, raycast_mapper, render_volume, tetflow_image,
+from tetflow_testing import (check, check_baseline, dataset, diagonal, property_for, raycast_mapper, render_volume, tetflow_image,
                              tetrahedralize, view_camera)
 
-BASELINE = os.path.join(os.environ.get("TETFLOW_BASELINE", ""), "MapperSPXSphere.png")
 W = H = 400
 
 grid, array = dataset("spx")
@@ -76,22 +72,7 @@ alone = render_volume(mapper, prop, cam, W, H)
 d = np.abs(alone.astype(int) - np.rint(rgba[..., :3] * 255).astype(int)).max()
 check(d <= 1, "the mapper draws the image filter's image (max difference %d/255)" % d)
 
-candidate = os.path.join(os.getcwd(), "MapperSPXSphere.png")
-img = vtk.vtkImageData()
-img.SetDimensions(W, H, 1)
-img.GetPointData().SetScalars(ns.numpy_to_vtk(ours.reshape(-1, 3), deep=1))
-writer = vtk.vtkPNGWriter()
-writer.SetFileName(candidate)
-writer.SetInputData(img)
-writer.Write()
-if not os.path.exists(BASELINE):
-    check(False, "baseline %s exists (candidate written to %s)" % (BASELINE, candidate))
-reader = vtk.vtkPNGReader()
-reader.SetFileName(BASELINE)
-reader.Update()
-base = ns.vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars()).reshape(H, W, -1)[..., :3]
-bd = np.abs(base.astype(int) - ours.astype(int)).max(axis=2)
-check(float((bd > 1).mean()) <= 0.001, "matches the baseline within 1/255 on 99.9%% of pixels (max %d)" % bd.max())
+check_baseline(ours, "MapperSPXSphere.png")
 
 # The mapper renders through the same partition and network with R boards.
 for boards in (4, 9):

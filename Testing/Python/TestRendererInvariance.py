@@ -9,9 +9,7 @@ import sys
 import numpy as np
 import vtk
 
-from tetflow_testing import check, dataset, diagonal, property_for, tetrahedralize, view_camera
-import tetflow
-from vtkmodules.util import numpy_support as ns
+from tetflow_testing import check, dataset, diagonal, property_for, tetflow_image, tetrahedralize, view_camera
 
 name = sys.argv[1] if len(sys.argv) > 1 else "spx"
 tets = tetrahedralize(*dataset(name))
@@ -20,15 +18,7 @@ W = H = 256
 
 
 def render(cam, boards, method=0):
-    f = tetflow.vtkCompositionNetworkImageFilter()
-    f.SetInputData(tets)
-    f.SetCamera(cam)
-    f.SetVolumeProperty(prop)
-    f.SetSize(W, H)
-    f.SetNumberOfRenderers(boards)
-    f.SetPartitionMethod(method)
-    f.Update()
-    return ns.vtk_to_numpy(f.GetOutput().GetPointData().GetScalars()).reshape(H, W, 4).copy(), f
+    return tetflow_image(tets, prop, cam, W, H, boards=boards, partition=method)
 
 
 views = {"oblique perspective": view_camera(tets, 35, 25)}

@@ -157,9 +157,14 @@ def ray_caster_camera(camera, width, height):
     return c
 
 
-def tetflow_image(tets, prop, camera, width, height, sort=0, reset_clipping=True):
+def tetflow_image(tets, prop, camera, width, height, sort=0, reset_clipping=True, boards=1, partition=0,
+                  topology=0):
+    """TetFlow's image filter: premultiplied RGBA (H x W x 4) and the filter."""
     f = tetflow.vtkCompositionNetworkImageFilter()
     f.SetResetClippingRange(reset_clipping)
+    f.SetNumberOfRenderers(boards)
+    f.SetPartitionMethod(partition)
+    f.GetNetwork().SetTopology(topology)
     f.SetInputData(tets)
     f.SetCamera(camera)
     f.SetVolumeProperty(prop)
@@ -284,3 +289,27 @@ def pixel_rays(camera, width, height):
         o = unproject(x, y, -1)
         return o, unproject(x, y, 1) - o
     return ray
+
+
+def check_baseline(rgb, name):
+    """VTK-style baseline check of a uint8 H x W x 3 image against
+    $TETFLOW_BASELINE/name (the candidate is written to the working
+    directory either way): within 1/255 on 99.9 % of the pixels."""
+    h, w, _ = rgb.shape
+    candidate = os.path.join(os.getcwd(), name)
+    image = vtk.vtkImageData()
+    image.SetDimensions(w, h, 1)
+    image.GetPointData().SetScalars(ns.numpy_to_vtk(np.ascontiguousarray(rgb).reshape(-1, 3), deep=1))
+    writer = vtk.vtkPNGWriter()
+    writer.SetFileName(candidate)
+    writer.SetInputData(image)
+    writer.Write()
+    baseline = os.path.join(os.environ.get("TETFLOW_BASELINE", ""), name)
+    if not os.path.exists(baseline):
+        fail("baseline %s exists (candidate written to %s)" % (baseline, candidate))
+    reader = vtk.vtkPNGReader()
+    reader.SetFileName(baseline)
+    reader.Update()
+    base = ns.vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars()).reshape(h, w, -1)[..., :3]
+    d = np.abs(base.astype(int) - rgb.astype(int)).max(axis=2)
+    check(float((d > 1).mean()) <= 0.001, "%s: within 1/255 on 99.9%% of pixels (max %d)" % (name, d.max()))
