@@ -2,6 +2,7 @@ set(classes
   vtkCentroidVisibilitySort
   vtkCircumsphereVisibilitySort
   vtkCompositionNetworkImageFilter
+  vtkCompositionNetworkPass
   vtkCompositionNetworkVolumeMapper
   vtkTetFlowVisibilitySort
   vtkTopologicalVisibilitySort)

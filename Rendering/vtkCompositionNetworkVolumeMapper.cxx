@@ -40,13 +40,15 @@ int vtkCompositionNetworkVolumeMapper::FillInputPortInformation(int, vtkInformat
   return 1;
 }
 
-void vtkCompositionNetworkVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+bool vtkCompositionNetworkVolumeMapper::RenderImage(
+  vtkRenderer* ren, vtkVolume* vol, int w, int h, const float* depth, float* rgba)
 {
   vtkDataSet* input = vtkDataSet::SafeDownCast(this->GetInputDataObject(0, 0));
   if (!input || input->GetNumberOfCells() == 0 || input->GetNumberOfPoints() == 0)
   {
     // Nothing to draw (VTK's ray caster crashes here).
-    return;
+    std::fill(rgba, rgba + 4 * static_cast<size_t>(w) * h, 0.0f);
+    return true;
   }
   // Scalar selection as VTK's mappers do it, passed on to step I.
   int cellFlag = 0;
@@ -55,7 +57,7 @@ void vtkCompositionNetworkVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (!scalars)
   {
     vtkErrorMacro("The input has no scalars to render.");
-    return;
+    return false;
   }
   const std::string key = std::string(scalars->GetName() ? scalars->GetName() : "") + ":" +
     std::to_string(cellFlag);
@@ -85,9 +87,23 @@ void vtkCompositionNetworkVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (!tetScalars || !this->Engine->SetInput(tets, tetScalars, error))
   {
     vtkErrorMacro("Cannot prepare the volume: " << (error.empty() ? "no scalars" : error));
-    return;
+    return false;
   }
+  this->Engine->Method = static_cast<tetflow::SortMethod>(this->SortMethod);
+  this->Engine->NumberOfRenderers = this->NumberOfRenderers;
+  this->InvokeEvent(vtkCommand::VolumeMapperRenderStartEvent, nullptr);
+  const bool ok = this->Engine->Render(
+    vol->GetProperty(), ren->GetActiveCamera(), vol->GetMatrix(), w, h, depth, rgba, error);
+  this->InvokeEvent(vtkCommand::VolumeMapperRenderEndEvent, nullptr);
+  if (!ok)
+  {
+    vtkErrorMacro("Rendering failed: " << error);
+  }
+  return ok;
+}
 
+void vtkCompositionNetworkVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
   int* size = ren->GetSize();
   int* origin = ren->GetOrigin();
   const int w = size[0], h = size[1];
@@ -105,16 +121,10 @@ void vtkCompositionNetworkVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const bool opaque =
     std::any_of(this->Depth.begin(), this->Depth.end(), [](float z) { return z < 1.0f; });
 
-  this->Engine->Method = static_cast<tetflow::SortMethod>(this->SortMethod);
-  this->Engine->NumberOfRenderers = this->NumberOfRenderers;
-  this->InvokeEvent(vtkCommand::VolumeMapperRenderStartEvent, nullptr);
-  if (!this->Engine->Render(vol->GetProperty(), ren->GetActiveCamera(), vol->GetMatrix(), w, h,
-        opaque ? this->Depth.data() : nullptr, this->Image.data(), error))
+  if (!this->RenderImage(ren, vol, w, h, opaque ? this->Depth.data() : nullptr, this->Image.data()))
   {
-    vtkErrorMacro("Rendering failed: " << error);
     return;
   }
-  this->InvokeEvent(vtkCommand::VolumeMapperRenderEndEvent, nullptr);
   if (!glwin)
   {
     vtkErrorMacro("vtkCompositionNetworkVolumeMapper needs an OpenGL render window.");

@@ -66,6 +66,14 @@ public:
   ///@}
 
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
+
+  /**
+   * The software part of Render(): the volume for ren's camera into rgba
+   * (w * h * 4 premultiplied floats), rays stopping at depth (window depth
+   * values in [0, 1], or null).  vtkCompositionNetworkPass composites it
+   * with the boards' opaque geometry.
+   */
+  bool RenderImage(vtkRenderer* ren, vtkVolume* vol, int w, int h, const float* depth, float* rgba);
   void ReleaseGraphicsResources(vtkWindow*) override;
 
 protected:
