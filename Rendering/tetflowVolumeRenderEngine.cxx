@@ -2,7 +2,9 @@
 
 #include "vtkCentroidVisibilitySort.h"
 #include "vtkCircumsphereVisibilitySort.h"
+#include "vtkCamera.h"
 #include "vtkCellData.h"
+#include "vtkSMPTools.h"
 #include "vtkCompositionNetworkSimulator.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -99,14 +101,19 @@ bool VolumeRenderEngine::PreparePartition(std::string& error)
     vtkDataArray* scalars = this->Prepared->CellScalars
       ? (name ? block->GetCellData()->GetArray(name) : block->GetCellData()->GetScalars())
       : (name ? block->GetPointData()->GetArray(name) : block->GetPointData()->GetScalars());
-    std::unique_ptr<PreparedMesh> mesh(new PreparedMesh);
-    if (!scalars || !mesh->Build(block, scalars, error))
+    std::unique_ptr<Board> board(new Board);
+    board->Mesh.reset(new PreparedMesh);
+    if (!scalars || !board->Mesh->Build(block, scalars, error))
     {
       error = "board " + std::to_string(r) + ": " + (error.empty() ? "no scalars" : error);
       this->Boards.clear();
       return false;
     }
-    this->Boards.push_back(std::move(mesh));
+    board->Sorts[1] = vtkSmartPointer<vtkCircumsphereVisibilitySort>::New();
+    board->Sorts[2] = vtkSmartPointer<vtkTopologicalVisibilitySort>::New();
+    board->Sorts[3] = vtkSmartPointer<vtkCentroidVisibilitySort>::New();
+    board->Camera = vtkSmartPointer<vtkCamera>::New();
+    this->Boards.push_back(std::move(board));
   }
   this->LoadBalance = partition->GetLoadBalance();
   this->ReplicationFactor = partition->GetReplicationFactor();
@@ -117,15 +124,15 @@ bool VolumeRenderEngine::PreparePartition(std::string& error)
   return true;
 }
 
-int VolumeRenderEngine::SortFor(const PreparedMesh& mesh)
+int VolumeRenderEngine::SortFor(const PreparedMesh& mesh, std::string& reason) const
 {
   if (this->Method != SortMethod::Automatic)
   {
-    this->SortReason = "chosen by the user";
+    reason = "chosen by the user";
     return static_cast<int>(this->Method);
   }
   const vtkIdType violations = mesh.DelaunayViolations();
-  this->SortReason = violations == 0
+  reason = violations == 0
     ? std::string("the mesh is Delaunay (no interior face violates the empty-sphere test)")
     : std::to_string(violations) +
       " interior faces violate the empty-sphere test: the mesh is not Delaunay";
@@ -165,7 +172,7 @@ bool VolumeRenderEngine::Render(vtkVolumeProperty* property, vtkCamera* camera,
     this->BoardStats.assign(1, FrameStatistics());
     this->BoardOrder.assign(1, 0);
     this->LoadBalance = this->ReplicationFactor = 1.0;
-    const bool ok = this->Rasterizer.Render(mesh, this->TF, this->Sorts[this->SortFor(mesh)], camera,
+    const bool ok = this->Rasterizer.Render(mesh, this->TF, this->Sorts[this->SortFor(mesh, this->SortReason)], camera,
       modelToWorld, width, height, depth, rgba, this->BoardStats[0], error);
     this->Stats = this->BoardStats[0];
     return ok;
@@ -182,24 +189,44 @@ bool VolumeRenderEngine::Render(vtkVolumeProperty* property, vtkCamera* camera,
   const size_t npix = static_cast<size_t>(width) * height;
   this->Layers.resize(4 * npix * R);
   this->BoardStats.assign(R, FrameStatistics());
-  auto progress = this->Rasterizer.Progress;
+  // The boards render side by side, one per core (each board's own loops
+  // then run on the core it has); their cameras are copies, since a
+  // vtkCamera caches its matrices.
   for (int r = 0; r < R; ++r)
   {
-    const PreparedMesh& board = *this->Boards[r];
-    this->Rasterizer.Progress = nullptr;
-    if (!this->Rasterizer.Render(board, this->TF, this->Sorts[this->SortFor(board)], camera,
-          modelToWorld, width, height, depth, &this->Layers[4 * npix * r], this->BoardStats[r], error,
-          &this->RegionBoxes[6 * r]))
+    this->Boards[r]->Camera->DeepCopy(camera);
+    this->Boards[r]->Error.clear();
+  }
+  vtkSMPTools::For(0, R, 1, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType r = begin; r < end; ++r)
     {
-      this->Rasterizer.Progress = progress;
+      Board& board = *this->Boards[r];
+      const int method = this->SortFor(*board.Mesh, board.SortReason);
+      if (!board.Rasterizer.Render(*board.Mesh, this->TF, board.Sorts[method], board.Camera,
+            modelToWorld, width, height, depth, &this->Layers[4 * npix * r], this->BoardStats[r],
+            board.Error, &this->RegionBoxes[6 * r]))
+      {
+        if (board.Error.empty())
+        {
+          board.Error = "failed";
+        }
+      }
+    }
+  });
+  for (int r = 0; r < R; ++r)
+  {
+    if (!this->Boards[r]->Error.empty())
+    {
+      error = "board " + std::to_string(r) + ": " + this->Boards[r]->Error;
       return false;
     }
-    if (progress)
-    {
-      progress(0.95 * (r + 1) / R);
-    }
   }
-  this->Rasterizer.Progress = progress;
+  this->SortReason = this->Boards[0]->SortReason;
+  auto progress = this->Rasterizer.Progress;
+  if (progress)
+  {
+    progress(0.95);
+  }
   vtkNew<vtkLayerVisibilityOrder> order;
   order->SetRegionBoxes(R, this->RegionBoxes.data());
   const ViewPoint view = vtkTetFlowVisibilitySort::MakeViewPoint(camera, modelToWorld);
@@ -217,7 +244,8 @@ bool VolumeRenderEngine::Render(vtkVolumeProperty* property, vtkCamera* camera,
   std::vector<double> renderTimes(R);
   for (int r = 0; r < R; ++r)
   {
-    renderTimes[r] = this->BoardStats[r].TotalSeconds;
+    const FrameStatistics& b = this->BoardStats[r];
+    renderTimes[r] = this->NetworkTiming == 1 ? b.Triangles / 1.0e6 : b.TotalSeconds;
   }
   if (!this->Network->Run(width, height, layers, this->BoardOrder, renderTimes.data(), rgba))
   {

@@ -19,6 +19,7 @@
 #include <vector>
 
 class vtkCompositionNetworkSimulator;
+class vtkCamera;
 class vtkDataArray;
 class vtkDataSet;
 class vtkTetFlowVisibilitySort;
@@ -56,6 +57,10 @@ public:
   /** The composition network the layers go through (R > 1); its timeline
    *  takes each board's measured render time as its start. */
   vtkSmartPointer<vtkCompositionNetworkSimulator> Network;
+  /** Where the network's timeline starts each board: when its measured
+   *  rendering here ends (0), or after PixelFlow's rate of 10^6 triangles/s
+   *  a board for its tetrahedra and their triangles (1). */
+  int NetworkTiming = 0;
   /** Per-board statistics of the last frame (one entry when unpartitioned). */
   std::vector<FrameStatistics> BoardStats;
   /** Front-to-back order of the boards in the last frame. */
@@ -91,8 +96,17 @@ private:
   // The partition: one prepared mesh per board, rebuilt when the input, the
   // number of boards or the method change.
   bool PreparePartition(std::string& error);
-  int SortFor(const PreparedMesh& mesh);
-  std::vector<std::unique_ptr<PreparedMesh>> Boards;
+  int SortFor(const PreparedMesh& mesh, std::string& reason) const;
+  // A board renders on its own: its mesh, rasterizer, sorts and camera.
+  struct Board
+  {
+    std::unique_ptr<PreparedMesh> Mesh;
+    ProjectedTetrahedraRasterizer Rasterizer;
+    vtkSmartPointer<vtkTetFlowVisibilitySort> Sorts[4];
+    vtkSmartPointer<vtkCamera> Camera;
+    std::string Error, SortReason;
+  };
+  std::vector<std::unique_ptr<Board>> Boards;
   int BoardsFor = 0, BoardsMethod = -1, BoardsCost = -1;
   vtkMTimeType BoardsTime = 0;
   std::vector<float> Layers;

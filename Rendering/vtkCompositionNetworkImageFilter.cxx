@@ -236,6 +236,7 @@ int vtkCompositionNetworkImageFilter::RequestData(
   this->Engine->NumberOfRenderers = this->NumberOfRenderers;
   this->Engine->PartitionMethod = this->PartitionMethod;
   this->Engine->PartitionCost = this->PartitionCost;
+  this->Engine->NetworkTiming = this->NetworkTiming;
   this->UpdateProgress(0.3);
   this->Engine->SetProgress([this](double p) { this->UpdateProgress(0.3 + 0.7 * p); });
   const bool rendered = this->Engine->Render(this->VolumeProperty, camera, this->ModelMatrix, w, h, nullptr,

@@ -158,6 +158,19 @@ public:
    *  done). */
   vtkCompositionNetworkSimulator* GetNetwork();
 
+  ///@{
+  /** Boards start on the network when their rendering here is done
+   *  (TIMING_MEASURED, default) or after PixelFlow's rendering rate, 10^6
+   *  alpha-blended triangles/s a board (TIMING_PIXELFLOW, the paper's eq. 2). */
+  enum NetworkTimings
+  {
+    TIMING_MEASURED = 0,
+    TIMING_PIXELFLOW = 1
+  };
+  vtkSetClampMacro(NetworkTiming, int, TIMING_MEASURED, TIMING_PIXELFLOW);
+  vtkGetMacro(NetworkTiming, int);
+  ///@}
+
   /** Copies board r's layer of the last frame (premultiplied RGBA, like the
    *  output) into image; with one board that is the output itself.  False
    *  if there is no such board. */
@@ -186,6 +199,7 @@ protected:
   int NumberOfRenderers = 1;
   int PartitionMethod = 0;
   int PartitionCost = 1;
+  int NetworkTiming = TIMING_MEASURED;
   int SortMethod = SORT_AUTOMATIC;
   bool ResetClippingRange = true;
   double PreprocessTime = 0.0;

@@ -69,3 +69,13 @@ received = sum(e["end"] - e["start"] for e in timeline["boards"][0] if e["kind"]
 layer = 1280 * 1024 * 5 / (5.96 * 2 ** 30)
 check(abs(layer - 0.001024) < 1e-6 and abs(received - (R - 1) * layer) < 1e-9,
       "sequential send: the shader receives %d layers in %.6f s (%.6f s each)" % (R - 1, received, layer))
+
+# PixelFlow's render rate as the timeline's start: 10^6 triangles/s a board.
+f.SetNetworkTiming(f.TIMING_PIXELFLOW)
+f.SetSize(320, 256)
+f.Update()
+timeline = json.loads(net.GetTimelineJSON())
+renders = [next(e for e in board if e["kind"] == "render") for board in timeline["boards"]]
+triangles = sum(round(r["end"] * 1e6) for r in renders)
+check(abs(triangles - f.GetNumberOfTriangles()) <= R and all(r["start"] == 0 for r in renders),
+      "PixelFlow timing: the boards render %d triangles at 10^6 a second (%d counted)" % (triangles, f.GetNumberOfTriangles()))

@@ -145,6 +145,7 @@ def prepare(args, progress):
     f.SetPartitionMethod(0 if getattr(args, "partition", "kdtree") == "kdtree" else 1)
     f.SetPartitionCost(0 if getattr(args, "partition_cost", "area") == "cells" else 1)
     f.GetNetwork().SetTopology(TOPOLOGIES.index(getattr(args, "topology", "sequential-send")))
+    f.SetNetworkTiming(1 if getattr(args, "timing", "measured") == "pixelflow" else 0)
     return data, pre, tets, f, prop, cam
 
 
@@ -344,6 +345,8 @@ def build_parser():
     r.add_argument("-o", "--output", required=True, help="output PNG")
     r.add_argument("--renderers", type=int, default=1)
     r.add_argument("--partition", choices=["kdtree", "slabs"], default="kdtree")
+    r.add_argument("--timing", choices=["measured", "pixelflow"], default="measured",
+                   help="boards join the network after their measured rendering, or after PixelFlow's")
     r.add_argument("--topology", choices=TOPOLOGIES, default="sequential-send",
                    help="composition network the board layers go through")
     r.add_argument("--partition-cost", choices=["cells", "area"], default="area",
