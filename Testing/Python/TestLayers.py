@@ -29,6 +29,11 @@ with tempfile.TemporaryDirectory() as tmp:
         e = run(sys.executable, EXAMPLE, exr, os.path.join(tmp, "sheet.png"))
         check(e.returncode == 0, "R=%d: the example composites the layers back (%s)" % (boards, e.stdout.strip().splitlines()[-1]))
         os.unlink(exr)
+    p = run(sys.executable, "-m", "tetflow.cli", "render", "demo", "-o", png, "--renderers", "3", "--layers", exr,
+            "--layers-half")
+    h = run("exrheader", exr)
+    check(p.returncode == 0 and "16-bit floating-point" in h.stdout, "half-float layers")
+    os.unlink(exr)
     chart = os.path.join(tmp, "timeline.png")
     p = run(sys.executable, "-m", "tetflow.cli", "render", "demo", "-o", png, "--renderers", "6",
             "--topology", "binary-swap", "--timeline", chart)

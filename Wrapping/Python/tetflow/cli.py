@@ -210,7 +210,7 @@ def write_png(path, rgb):
             os.unlink(tmp)
 
 
-def write_layers(path, f):
+def write_layers(path, f, half=False):
     """One multi-part OpenEXR file: a part per board layer, then the composite;
     the composite's comments give the boards' compositing order."""
     import tetflow
@@ -218,6 +218,7 @@ def write_layers(path, f):
     from .io import _ErrorCatcher
     writer = tetflow.vtkMultiPartEXRWriter()
     writer.SetFileName(path)
+    writer.SetHalfFloat(half)
     images = []
     boards = f.GetNumberOfRenderers()
     for r in range(boards):
@@ -300,7 +301,7 @@ def cmd_render(args):
     rgba = numpy_support.vtk_to_numpy(f.GetOutput().GetPointData().GetScalars()).reshape(h, w, 4)
     rgb = composite_over(rgba, args.background)
     if args.layers:
-        write_layers(args.layers, f)
+        write_layers(args.layers, f, args.layers_half)
     write_png(args.output, np.ascontiguousarray(rgb))
     if args.report:
         write_json(args.report, statistics(f, pre, time.time() - start))
@@ -352,6 +353,7 @@ def build_parser():
     r.add_argument("--partition-cost", choices=["cells", "area"], default="area",
                    help="balance the boards by tetrahedra or by projected area (default)")
     r.add_argument("--layers", help="multi-part OpenEXR of the board layers")
+    r.add_argument("--layers-half", action="store_true", help="half-float channels in the --layers file")
     r.add_argument("--report", help="JSON statistics")
     r.add_argument("--timeline", help="PNG chart of the boards' timeline on the composition network")
     r.add_argument("--mpi", action="store_true")
