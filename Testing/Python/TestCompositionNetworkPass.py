@@ -8,7 +8,7 @@ import numpy as np
 import vtk
 
 import tetflow
-from tetflow_testing import check, dataset, diagonal, grab, property_for, tetrahedralize, view_camera, window
+from tetflow_testing import check, dataset, diagonal, property_for, render_volume, tetrahedralize, view_camera
 
 grid, array = dataset("spx")
 tets = tetrahedralize(grid, array)
@@ -18,16 +18,10 @@ W = H = 300
 cam = view_camera(tets, 30, 20)
 
 
-def scene(boards):
-    mapper = tetflow.vtkCompositionNetworkVolumeMapper()
-    mapper.SetInputData(tets)
-    vol = vtk.vtkVolume()
-    vol.SetMapper(mapper)
-    vol.SetProperty(prop)
-    ren = vtk.vtkRenderer()
-    ren.SetBackground(0.1, 0.1, 0.2)
+def spheres():
     centre = np.array([(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2])
     d = diagonal(tets)
+    actors = []
     for k, offset in enumerate(([0, 0, 0], [0.2, 0, 0], [0, 0.2, 0.1])):
         sphere = vtk.vtkSphereSource()
         sphere.SetCenter(*(centre + d * np.array(offset)))
@@ -39,20 +33,18 @@ def scene(boards):
         actor = vtk.vtkActor()
         actor.SetMapper(sm)
         actor.GetProperty().SetColor([(1, 0.8, 0.2), (0.2, 1, 0.4), (0.9, 0.3, 0.9)][k])
-        ren.AddActor(actor)
-    ren.AddVolume(vol)
-    ren.SetActiveCamera(cam)
+        actors.append(actor)
+    return actors
+
+
+def scene(boards):
+    mapper = tetflow.vtkCompositionNetworkVolumeMapper()
+    mapper.SetInputData(tets)
+    network = None
     if boards:
         network = tetflow.vtkCompositionNetworkPass()
         network.SetNumberOfBoards(boards)
-        ren.SetPass(network)
-    win = window(W, H)
-    win.AddRenderer(ren)
-    ren.ResetCameraClippingRange()
-    win.Render()
-    image = grab(win)
-    win.Finalize()
-    return image
+    return render_volume(mapper, prop, cam, W, H, spheres(), (0.1, 0.1, 0.2), network)
 
 
 ordinary = scene(0)

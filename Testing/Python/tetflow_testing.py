@@ -110,9 +110,9 @@ def grab(win):
     return ns.vtk_to_numpy(w2i.GetOutput().GetPointData().GetScalars()).reshape(h, w, 3).copy()
 
 
-def render_volume(mapper, prop, camera, width, height, actors=()):
-    """One volume (and optional opaque actors) in an offscreen window over
-    black: uint8 H x W x 3."""
+def render_volume(mapper, prop, camera, width, height, actors=(), background=(0, 0, 0), render_pass=None):
+    """One volume (and optional opaque actors) in an offscreen window over a
+    background, through a render pass if given: uint8 H x W x 3."""
     vol = vtk.vtkVolume()
     vol.SetMapper(mapper)
     vol.SetProperty(prop)
@@ -120,7 +120,9 @@ def render_volume(mapper, prop, camera, width, height, actors=()):
     for actor in actors:
         ren.AddActor(actor)
     ren.AddVolume(vol)
-    ren.SetBackground(0, 0, 0)
+    ren.SetBackground(*background)
+    if render_pass is not None:
+        ren.SetPass(render_pass)
     ren.SetActiveCamera(camera)
     win = window(width, height)
     win.AddRenderer(ren)
