@@ -7,7 +7,7 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 build="${TETFLOW_BUILD_DIR:-$here/build}"
 prefix="${TETFLOW_PREFIX:-/usr/local}"
-packages=(cmake ninja-build g++ pkg-config libvtk9-dev python3-vtk9 python3-numpy python3-matplotlib
+packages=(cmake ninja-build g++ pkg-config libvtk9-dev python3-vtk9 python3-numpy python3-matplotlib python3-scipy
   libcgal-dev libtet1.5-dev tetgen libopenexr-dev openexr xvfb xauth)
 
 as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }

@@ -1,0 +1,340 @@
+#include "vtkTetGenTetrahedralizer.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCellLocator.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkInformation.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkProbeFilter.h"
+#include "vtkTriangleFilter.h"
+#include "vtkUnstructuredGrid.h"
+
+#define TETLIBRARY
+#include <tetgen.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+vtkStandardNewMacro(vtkTetGenTetrahedralizer);
+
+void vtkTetGenTetrahedralizer::AddHole(double x, double y, double z)
+{
+  this->Holes.insert(this->Holes.end(), { x, y, z });
+  this->Modified();
+}
+
+void vtkTetGenTetrahedralizer::AddRegion(double x, double y, double z, double attribute, double maximumVolume)
+{
+  this->Regions.insert(this->Regions.end(), { x, y, z, attribute, maximumVolume > 0 ? maximumVolume : -1.0 });
+  this->Modified();
+}
+
+void vtkTetGenTetrahedralizer::RemoveAllHolesAndRegions()
+{
+  this->Holes.clear();
+  this->Regions.clear();
+  this->Modified();
+}
+
+int vtkTetGenTetrahedralizer::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+int vtkTetGenTetrahedralizer::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  if (!input || input->GetNumberOfPoints() < 4 || input->GetNumberOfPolys() < 4)
+  {
+    vtkErrorMacro("A closed surface needs at least 4 points and 4 triangles.");
+    return 0;
+  }
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputData(input);
+  triangles->PassVertsOff();
+  triangles->PassLinesOff();
+  triangles->Update();
+  vtkPolyData* surface = triangles->GetOutput();
+  const vtkIdType np = surface->GetNumberOfPoints();
+  const vtkIdType nf = surface->GetNumberOfPolys();
+
+  // Closed and manifold: every edge in exactly two triangles.
+  std::map<std::pair<vtkIdType, vtkIdType>, int> edges;
+  vtkCellArray* polys = surface->GetPolys();
+  polys->InitTraversal();
+  vtkIdType n;
+  const vtkIdType* ids;
+  while (polys->GetNextCell(n, ids))
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      vtkIdType a = ids[k], b = ids[(k + 1) % 3];
+      ++edges[{ std::min(a, b), std::max(a, b) }];
+    }
+  }
+  vtkIdType open = 0, nonManifold = 0;
+  for (const auto& e : edges)
+  {
+    open += e.second == 1;
+    nonManifold += e.second > 2;
+  }
+  if (open || nonManifold)
+  {
+    vtkErrorMacro("The surface is not closed: " << open << " boundary edges and " << nonManifold
+                                                << " edges in more than two triangles.");
+    return 0;
+  }
+
+  // TetGen's input: points, one facet per triangle, holes, regions.
+  std::vector<vtkDataArray*> arrays;
+  for (int a = 0; a < surface->GetPointData()->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = surface->GetPointData()->GetArray(a);
+    if (array && array->GetName())
+    {
+      arrays.push_back(array);
+    }
+  }
+  tetgenio in, out;
+  in.firstnumber = 0;
+  in.numberofpoints = static_cast<int>(np);
+  in.pointlist = new REAL[3 * np];
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    double x[3];
+    surface->GetPoint(i, x);
+    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+    {
+      vtkErrorMacro("Point " << i << " has a non-finite coordinate.");
+      return 0;
+    }
+    std::copy(x, x + 3, in.pointlist + 3 * i);
+  }
+  in.numberoffacets = static_cast<int>(nf);
+  in.facetlist = new tetgenio::facet[nf];
+  polys->InitTraversal();
+  for (vtkIdType f = 0; polys->GetNextCell(n, ids); ++f)
+  {
+    tetgenio::facet& facet = in.facetlist[f];
+    tetgenio::init(&facet);
+    facet.numberofpolygons = 1;
+    facet.polygonlist = new tetgenio::polygon[1];
+    tetgenio::init(&facet.polygonlist[0]);
+    facet.polygonlist[0].numberofvertices = 3;
+    facet.polygonlist[0].vertexlist = new int[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      facet.polygonlist[0].vertexlist[k] = static_cast<int>(ids[k]);
+    }
+  }
+  if (!this->Holes.empty())
+  {
+    in.numberofholes = static_cast<int>(this->Holes.size() / 3);
+    in.holelist = new REAL[this->Holes.size()];
+    std::copy(this->Holes.begin(), this->Holes.end(), in.holelist);
+  }
+  if (!this->Regions.empty())
+  {
+    in.numberofregions = static_cast<int>(this->Regions.size() / 5);
+    in.regionlist = new REAL[this->Regions.size()];
+    std::copy(this->Regions.begin(), this->Regions.end(), in.regionlist);
+  }
+
+  std::ostringstream switches;
+  switches << "pzQ";  // PLC, zero-based, quiet
+  if (this->RadiusEdgeRatio > 0.0)
+  {
+    switches << "q" << this->RadiusEdgeRatio;
+  }
+  if (this->MaximumVolume > 0.0)
+  {
+    switches << "a" << this->MaximumVolume;
+  }
+  if (!this->Regions.empty())
+  {
+    switches << "Aa";  // region attributes, per-region volume limits
+  }
+  if (this->PreserveSurface)
+  {
+    switches << "Y";
+  }
+  std::string options = switches.str();
+  try
+  {
+    tetrahedralize(&options[0], &in, &out);
+  }
+  catch (int code)
+  {
+    const char* why = code == 1 ? "out of memory"
+      : code == 3             ? "the surface intersects itself"
+      : code == 4 || code == 5 ? "the surface has features too small (or overlapping facets)"
+                                : "TetGen failed";
+    vtkErrorMacro("TetGen (switches " << options << ") stopped with code " << code << ": " << why << ".");
+    return 0;
+  }
+  if (out.numberoftetrahedra == 0)
+  {
+    vtkErrorMacro("TetGen produced no tetrahedra.");
+    return 0;
+  }
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(out.numberofpoints);
+  for (int i = 0; i < out.numberofpoints; ++i)
+  {
+    points->SetPoint(i, out.pointlist + 3 * i);
+  }
+  output->SetPoints(points);
+  vtkNew<vtkCellArray> cells;
+  cells->AllocateExact(out.numberoftetrahedra, 4 * out.numberoftetrahedra);
+  for (int t = 0; t < out.numberoftetrahedra; ++t)
+  {
+    const int* v = out.tetrahedronlist + out.numberofcorners * t;
+    vtkIdType tet[4] = { v[0], v[1], v[2], v[3] };
+    // Positive orientation: (p1 - p0) . ((p2 - p0) x (p3 - p0)) > 0.
+    const double* p0 = out.pointlist + 3 * v[0];
+    double e[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        e[k][d] = out.pointlist[3 * v[k + 1] + d] - p0[d];
+      }
+    }
+    const double sixV = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+      e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) + e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+    if (sixV < 0.0)
+    {
+      std::swap(tet[1], tet[2]);
+    }
+    cells->InsertNextCell(4, tet);
+  }
+  output->SetCells(VTK_TETRA, cells);
+  if (!arrays.empty())
+  {
+    this->InterpolatePointData(surface, in, output);
+  }
+  if (out.numberoftetrahedronattributes > 0)
+  {
+    vtkNew<vtkDoubleArray> region;
+    region->SetName("RegionAttribute");
+    region->SetNumberOfTuples(out.numberoftetrahedra);
+    for (int t = 0; t < out.numberoftetrahedra; ++t)
+    {
+      region->SetValue(t, out.tetrahedronattributelist[out.numberoftetrahedronattributes * t]);
+    }
+    output->GetCellData()->AddArray(region);
+  }
+  return 1;
+}
+
+void vtkTetGenTetrahedralizer::InterpolatePointData(
+  vtkPolyData* surface, tetgenio& in, vtkUnstructuredGrid* output)
+{
+  // TetGen does not carry point data to the points it adds.  The input's
+  // data lives on the surface only; it is extended linearly over the
+  // constrained tetrahedralization of the input's own points ('pY': no
+  // quality points), and each point of the output takes the value there
+  // (barycentric, so a field linear in space is reproduced exactly).
+  tetgenio coarse;
+  std::string options = "pzQY";
+  try
+  {
+    tetrahedralize(&options[0], &in, &coarse);
+  }
+  catch (int)
+  {
+    vtkWarningMacro("The point data could not be interpolated (TetGen failed on the coarse mesh).");
+    return;
+  }
+  vtkNew<vtkUnstructuredGrid> source;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(coarse.numberofpoints);
+  for (int i = 0; i < coarse.numberofpoints; ++i)
+  {
+    points->SetPoint(i, coarse.pointlist + 3 * i);
+  }
+  source->SetPoints(points);
+  vtkNew<vtkCellArray> cells;
+  for (int t = 0; t < coarse.numberoftetrahedra; ++t)
+  {
+    const int* v = coarse.tetrahedronlist + coarse.numberofcorners * t;
+    const vtkIdType tet[4] = { v[0], v[1], v[2], v[3] };
+    cells->InsertNextCell(4, tet);
+  }
+  source->SetCells(VTK_TETRA, cells);
+  // The coarse mesh's points are the input's (plus, rarely, a few that
+  // TetGen needs to recover the surface: they take their nearest input point's values).
+  const vtkIdType np = surface->GetNumberOfPoints();
+  for (int a = 0; a < surface->GetPointData()->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = surface->GetPointData()->GetArray(a);
+    if (!array || !array->GetName())
+    {
+      continue;
+    }
+    vtkNew<vtkDoubleArray> values;
+    values->SetName(array->GetName());
+    values->SetNumberOfComponents(array->GetNumberOfComponents());
+    values->SetNumberOfTuples(coarse.numberofpoints);
+    for (int i = 0; i < coarse.numberofpoints; ++i)
+    {
+      const vtkIdType from = i < np ? i : surface->FindPoint(coarse.pointlist + 3 * i);
+      for (int c = 0; c < array->GetNumberOfComponents(); ++c)
+      {
+        values->SetComponent(i, c, array->GetComponent(from, c));
+      }
+    }
+    source->GetPointData()->AddArray(values);
+  }
+  vtkNew<vtkUnstructuredGrid> target;
+  target->SetPoints(output->GetPoints());
+  vtkNew<vtkProbeFilter> probe;
+  probe->SetInputData(target);
+  probe->SetSourceData(source);
+  vtkNew<vtkCellLocator> locator;  // sturdier than the default walk on slivers
+  probe->SetCellLocatorPrototype(locator);
+  probe->ComputeToleranceOff();
+  probe->SetTolerance(1e-6 * output->GetLength());
+  probe->Update();
+  vtkDataSet* probed = probe->GetOutput();
+  for (int a = 0; a < source->GetPointData()->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* values = probed->GetPointData()->GetArray(source->GetPointData()->GetArrayName(a));
+    if (values)
+    {
+      output->GetPointData()->AddArray(values);
+    }
+  }
+  if (vtkDataArray* scalars = surface->GetPointData()->GetScalars())
+  {
+    if (scalars->GetName())
+    {
+      output->GetPointData()->SetActiveScalars(scalars->GetName());
+    }
+  }
+}
+
+void vtkTetGenTetrahedralizer::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "MaximumVolume: " << this->MaximumVolume << "\n";
+  os << indent << "RadiusEdgeRatio: " << this->RadiusEdgeRatio << "\n";
+  os << indent << "PreserveSurface: " << this->PreserveSurface << "\n";
+  os << indent << "Holes: " << this->Holes.size() / 3 << ", Regions: " << this->Regions.size() / 5 << "\n";
+}

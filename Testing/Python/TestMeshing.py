@@ -1,0 +1,163 @@
+"""The meshing filters: a sphere surface meshed by TetGen fills the sphere's
+volume (within 2 %) with positively oriented tetrahedra, with point data
+interpolated and region attributes; random points tetrahedralized by CGAL
+fill their convex hull and are Delaunay (no vertex inside another cell's
+circumsphere, and TetFlow's automatic sort picks the circumsphere sort);
+open surfaces, too few and coplanar points are errors."""
+
+import math
+
+import numpy as np
+import vtk
+from vtkmodules.util import numpy_support as ns
+
+import tetflow
+from tetflow_testing import check
+
+vtk.vtkLogger.SetStderrVerbosity(vtk.vtkLogger.VERBOSITY_OFF)
+
+
+def volumes(grid):
+    P = ns.vtk_to_numpy(grid.GetPoints().GetData()).astype(float)
+    C = ns.vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
+    e = P[C[:, 1:]] - P[C[:, :1]]
+    return np.einsum("ni,ni->n", e[:, 0], np.cross(e[:, 1], e[:, 2])) / 6.0, P, C
+
+
+def fails(algorithm):
+    errors = []
+    algorithm.AddObserver(vtk.vtkCommand.ErrorEvent, lambda o, e: errors.append(e))
+    algorithm.Update()
+    return bool(errors) and algorithm.GetOutput().GetNumberOfCells() == 0
+
+
+# TetGen: a sphere of radius 1.
+sphere = vtk.vtkSphereSource()
+sphere.SetRadius(1.0)
+sphere.SetThetaResolution(48)
+sphere.SetPhiResolution(48)
+elevation = vtk.vtkElevationFilter()
+elevation.SetInputConnection(sphere.GetOutputPort())
+elevation.SetLowPoint(0, 0, -1)
+elevation.SetHighPoint(0, 0, 1)
+elevation.Update()
+surface = elevation.GetOutput()
+tg = tetflow.vtkTetGenTetrahedralizer()
+tg.SetInputData(surface)
+tg.SetMaximumVolume(0.01)
+tg.Update()
+mesh = tg.GetOutput()
+v, P, C = volumes(mesh)
+SP = ns.vtk_to_numpy(surface.GetPoints().GetData()).astype(float)
+ST = ns.vtk_to_numpy(surface.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+enclosed = abs(np.einsum("ni,ni->n", SP[ST[:, 0]], np.cross(SP[ST[:, 1]], SP[ST[:, 2]])).sum() / 6.0)
+check(mesh.GetNumberOfCells() > 400 and (v > 0).all(), "TetGen: %d positively oriented tetrahedra" % len(v))
+check(abs(v.sum() / (4 * math.pi / 3) - 1) < 0.02 and abs(v.sum() - enclosed) < 1e-7 * enclosed,
+      "TetGen: volume %.6f = the surface's %.6f, within 2%% of the sphere's" % (v.sum(), enclosed))
+elev = mesh.GetPointData().GetArray("Elevation")
+check(elev is not None and np.abs(ns.vtk_to_numpy(elev) - (P[:, 2] + 1) / 2).max() < 0.02,
+      "TetGen: the input's point data interpolated onto the new points")
+check(v.max() <= 0.01 + 1e-12, "TetGen: maximum volume respected (%.4f)" % v.max())
+# Two nested spheres: a hole and a region.
+inner = vtk.vtkSphereSource()
+inner.SetRadius(0.4)
+inner.SetThetaResolution(24)
+inner.SetPhiResolution(24)
+both = vtk.vtkAppendPolyData()
+both.AddInputConnection(sphere.GetOutputPort())
+both.AddInputConnection(inner.GetOutputPort())
+both.Update()
+tg2 = tetflow.vtkTetGenTetrahedralizer()
+tg2.SetInputData(both.GetOutput())
+tg2.AddHole(0, 0, 0)
+tg2.AddRegion(0.7, 0, 0, 7.0)
+tg2.Update()
+v2, _, _ = volumes(tg2.GetOutput())
+shell = 4 * math.pi / 3 * (1 - 0.4 ** 3)
+region = tg2.GetOutput().GetCellData().GetArray("RegionAttribute")
+check(abs(v2.sum() / shell - 1) < 0.02, "TetGen: the hole is left empty (volume %.4f of the shell's %.4f)" % (v2.sum(), shell))
+check(region is not None and set(ns.vtk_to_numpy(region)) == {7.0}, "TetGen: region attributes")
+# Bad input.
+open_surface = vtk.vtkPolyData()
+open_surface.SetPoints(surface.GetPoints())
+polys = vtk.vtkCellArray()
+ids = vtk.vtkIdList()
+for c in range(1, surface.GetNumberOfCells()):  # all but the first triangle
+    surface.GetCellPoints(c, ids)
+    polys.InsertNextCell(ids)
+open_surface.SetPolys(polys)
+bad = tetflow.vtkTetGenTetrahedralizer()
+bad.SetInputData(open_surface)
+check(fails(bad), "TetGen: an open surface is an error")
+tiny = vtk.vtkPolyData()
+tiny.SetPoints(vtk.vtkPoints())
+bad.SetInputData(tiny)
+check(fails(bad), "TetGen: an empty surface is an error")
+cross = vtk.vtkAppendPolyData()
+a, b = vtk.vtkCubeSource(), vtk.vtkCubeSource()
+b.SetCenter(0.5, 0.5, 0.5)
+cross.AddInputConnection(a.GetOutputPort())
+cross.AddInputConnection(b.GetOutputPort())
+tri = vtk.vtkTriangleFilter()
+tri.SetInputConnection(cross.GetOutputPort())
+tri.Update()
+bad.SetInputData(tri.GetOutput())
+check(fails(bad), "TetGen: intersecting surfaces are an error")
+
+# CGAL: random points.
+rng = np.random.default_rng(3)
+X = rng.random((3000, 3))
+pts = vtk.vtkPoints()
+pts.SetData(ns.numpy_to_vtk(X, deep=1))
+cloud = vtk.vtkPolyData()
+cloud.SetPoints(pts)
+s = ns.numpy_to_vtk(X[:, 0] * X[:, 1], deep=1)
+s.SetName("s")
+cloud.GetPointData().SetScalars(s)
+dl = tetflow.vtkCGALDelaunayTetrahedralizer()
+dl.SetInputData(cloud)
+dl.Update()
+d = dl.GetOutput()
+v3, P3, C3 = volumes(d)
+from scipy.spatial import ConvexHull, cKDTree  # noqa: E402
+hull = ConvexHull(X).volume
+check((v3 > 0).all() and abs(v3.sum() - hull) < 1e-9 * hull,
+      "CGAL: %d positive tetrahedra fill the convex hull (%.9f of %.9f)" % (len(v3), v3.sum(), hull))
+# Empty circumspheres: no point strictly inside any cell's circumsphere (a
+# grid of point buckets keeps this exact check fast).
+A = P3[C3[:, 1:]] - P3[C3[:, :1]]
+rhs = 0.5 * (A ** 2).sum(axis=2)
+centres = P3[C3[:, 0]] + np.linalg.solve(A, rhs[..., None])[..., 0]
+r2 = ((P3[C3[:, 0]] - centres) ** 2).sum(axis=1)
+violations = 0
+tree = cKDTree(P3)
+for c, (centre, rr) in enumerate(zip(centres, r2)):
+    inside = tree.query_ball_point(centre, math.sqrt(rr) * (1 - 1e-9))
+    violations += len(set(inside) - set(C3[c]))
+check(violations == 0, "CGAL: empty circumspheres (%d violations)" % violations)
+check(d.GetPointData().GetArray("s") is not None, "CGAL: point data passed through")
+_, f = None, tetflow.vtkCompositionNetworkImageFilter()
+f.SetInputData(d)
+cam = vtk.vtkCamera()
+cam.SetPosition(3, 2, 4)
+f.SetCamera(cam)
+prop = vtk.vtkVolumeProperty()
+f.SetVolumeProperty(prop)
+f.SetSize(32, 32)
+f.Update()
+check(f.GetSortName() == "vtkCircumsphereVisibilitySort", "CGAL mesh: the automatic sort is the circumsphere sort")
+few = vtk.vtkPolyData()
+fp = vtk.vtkPoints()
+for p in ((0, 0, 0), (1, 0, 0), (0, 1, 0)):
+    fp.InsertNextPoint(*p)
+few.SetPoints(fp)
+bad = tetflow.vtkCGALDelaunayTetrahedralizer()
+bad.SetInputData(few)
+check(fails(bad), "CGAL: three points are an error")
+flat = vtk.vtkPolyData()
+fp = vtk.vtkPoints()
+for p in rng.random((50, 2)):
+    fp.InsertNextPoint(p[0], p[1], 0.0)
+flat.SetPoints(fp)
+bad.SetInputData(flat)
+check(fails(bad), "CGAL: coplanar points are an error")
