@@ -1,5 +1,6 @@
 set(classes
   vtkCGALDelaunayTetrahedralizer
+  vtkDelaunayCheck
   vtkObjectSpacePartitioner
   vtkOFFTetrahedraReader
   vtkTetGenMeshReader

@@ -1,4 +1,5 @@
 #include "tetflowPreparedMesh.h"
+#include "vtkDelaunayCheck.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellType.h"
@@ -305,41 +306,13 @@ vtkIdType PreparedMesh::DelaunayViolations() const
       return this->ViolationCache;
     }
   }
-  const auto& spheres = this->Circumspheres();
   const auto& nb = this->Neighbors();
-  vtkIdType violations = 0;
-  for (vtkIdType t = 0; t < this->NumberOfTets; ++t)
-  {
-    for (int k = 0; k < 4; ++k)
-    {
-      const int32_t u = nb[4 * t + k];
-      if (u < t)
-      {
-        continue;  // boundary, or counted from the other side
-      }
-      // The vertex of u not on the shared face.
-      const int32_t* vu = &this->Tets[4 * u];
-      const int32_t* vt = &this->Tets[4 * t];
-      int32_t apex = -1;
-      for (int j = 0; j < 4 && apex < 0; ++j)
-      {
-        if (vu[j] != vt[(k + 1) % 4] && vu[j] != vt[(k + 2) % 4] && vu[j] != vt[(k + 3) % 4])
-        {
-          apex = vu[j];
-        }
-      }
-      const double* s = &spheres[4 * t];
-      const double* p = &this->Points[3 * apex];
-      const double dx = p[0] - s[0], dy = p[1] - s[1], dz = p[2] - s[2];
-      if (dx * dx + dy * dy + dz * dz <= s[3] * (1.0 + 1e-9))
-      {
-        ++violations;
-      }
-    }
-  }
+  vtkIdType cospherical = 0, interior = 0;
+  const vtkIdType violations = vtkDelaunayCheck::CountViolations(
+    this->Points.data(), this->Tets.data(), this->NumberOfTets, nb.data(), cospherical, interior);
   std::lock_guard<std::mutex> guard(this->Lock);
-  this->ViolationCache = violations;
-  return violations;
+  this->ViolationCache = violations + cospherical;
+  return this->ViolationCache;
 }
 
 }

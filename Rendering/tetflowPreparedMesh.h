@@ -47,7 +47,8 @@ struct PreparedMesh
    *  boundary or where more than two tetrahedra share a face. */
   const std::vector<int32_t>& Neighbors() const;
   /** Interior faces whose opposite vertex lies inside or on the other tet's
-   *  circumsphere (relative tolerance 1e-9): zero for a strict Delaunay mesh. */
+   *  circumsphere, by exact predicates (vtkDelaunayCheck): zero when the
+   *  circumscribing-sphere order is exact. */
   vtkIdType DelaunayViolations() const;
 
 private:

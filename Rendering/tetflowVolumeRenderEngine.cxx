@@ -133,9 +133,9 @@ int VolumeRenderEngine::SortFor(const PreparedMesh& mesh, std::string& reason) c
   }
   const vtkIdType violations = mesh.DelaunayViolations();
   reason = violations == 0
-    ? std::string("the mesh is Delaunay (no interior face violates the empty-sphere test)")
+    ? std::string("the mesh is Delaunay (exact empty-sphere test: no interior face violates it)")
     : std::to_string(violations) +
-      " interior faces violate the empty-sphere test: the mesh is not Delaunay";
+      " interior faces fail the exact empty-sphere test (inside or on a circumsphere): not Delaunay";
   return violations == 0 ? 1 : 2;
 }
 

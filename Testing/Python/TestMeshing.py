@@ -161,3 +161,14 @@ for p in rng.random((50, 2)):
 flat.SetPoints(fp)
 bad.SetInputData(flat)
 check(fails(bad), "CGAL: coplanar points are an error")
+
+# The exact Delaunay check: zero on CGAL's mesh, many on the hex-derived NASA grids.
+from tetflow_testing import dataset, tetrahedralize  # noqa: E402
+checker = tetflow.vtkDelaunayCheck()
+check(checker.Check(d) and checker.GetNumberOfViolations() == 0 and checker.GetNumberOfCosphericalFaces() == 0
+      and checker.IsDelaunay(), "Delaunay check: CGAL's mesh has no violation (%d interior faces)" % checker.GetNumberOfInteriorFaces())
+for name in ("bluntfin", "comb"):
+    checker.Check(tetrahedralize(*dataset(name)))
+    check(checker.GetNumberOfViolations() + checker.GetNumberOfCosphericalFaces() > 1000 and not checker.IsDelaunay(),
+          "Delaunay check: %s has %d violations and %d cospherical faces" % (
+              name, checker.GetNumberOfViolations(), checker.GetNumberOfCosphericalFaces()))
