@@ -32,6 +32,8 @@ tetflow_python_test(Python.CompositionNetwork TestCompositionNetwork.py)
 tetflow_python_test(Python.LayerOrder TestLayerOrder.py)
 tetflow_python_test(Python.CompositionNetworkPass TestCompositionNetworkPass.py)
 tetflow_python_test(Python.Meshing TestMeshing.py)
+tetflow_python_test(Python.DemoScene TestDemoScene.py)
+tetflow_python_test(Python.ExampleSurfacesAndVolume TestSurfacesAndVolumeExample.py)
 tetflow_python_test(Python.RendererInvarianceSPX TestRendererInvariance.py spx)
 tetflow_python_test(Python.RendererInvarianceOxygenPost TestRendererInvariance.py post)
 

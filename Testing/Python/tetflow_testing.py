@@ -275,6 +275,43 @@ class BruteForceReference:
         return np.array([*out, 1.0 - trans[-1] * math.exp(-depth[-1])])
 
 
+def check_against_ray_caster(name, tets, prop, cam, width, height, brute, generator, samples=150):
+    """The accuracy contract for one view (see TestAccuracyVsRayCaster.py):
+    TetFlow against VTK's ray caster, every pixel where they disagree by
+    more than 2/255 and `samples` random covered pixels decided by the
+    independent brute force; TetFlow must equal the brute force within 1e-4
+    there, and RMSE <= 0.002, 99.9th percentile <= 0.02 against the
+    adjudicated reference.  Returns TetFlow's float RGBA image (the view
+    shifted half a pixel as the ray caster casts)."""
+    ref = raycast_reference(tets, prop, cam, width, height).astype(float)
+    check(ref.max() > 40, "%s: the reference image is not empty" % name)
+    shifted = ray_caster_camera(cam, width, height)
+    rgba, f = tetflow_image(tets, prop, shifted, width, height)
+    ours = quantize_like_vtk(rgba)
+    raw_rmse, raw_p999 = errors(ours, ref)
+    print("%s: against the ray caster alone RMSE %.5f, p99.9 %.5f; sort %s, classes %s" % (
+        name, raw_rmse, raw_p999, f.GetSortName(), [f.GetClassCount(i) for i in range(5)]))
+    ray = pixel_rays(shifted, width, height)
+    brute.set_view(shifted, width, height)
+    disagree = np.argwhere(np.abs(ours - ref).max(axis=2) > 2)
+    covered = np.argwhere(rgba[..., 3] > 0.01)
+    sample = covered[generator.choice(len(covered), min(samples, len(covered)), replace=False)]
+    worst = 0.0
+    adjudicated = ref.copy()
+    for (j, i) in np.concatenate([disagree, sample]):
+        exact = brute.pixel(*ray(i, j), i=i, j=j)
+        worst = max(worst, float(np.abs(exact - rgba[j, i]).max()))
+        adjudicated[j, i] = np.clip(np.floor(exact[:3] * 255.0), 0, 255)
+    print("  %d disagreeing pixels adjudicated, %d random pixels checked: max |TetFlow - brute force| = %.2e"
+          % (len(disagree), len(sample), worst))
+    check(worst <= 1e-4, "%s: TetFlow = independent brute force within 1e-4 (%.2e)" % (name, worst))
+    rmse, p999 = errors(ours, adjudicated)
+    print("  against the adjudicated reference: RMSE %.5f, p99.9 %.5f" % (rmse, p999))
+    check(rmse <= 0.002, "%s: RMSE %.5f <= 0.002" % (name, rmse))
+    check(p999 <= 0.02, "%s: 99.9th percentile error %.5f <= 0.02" % (name, p999))
+    return rgba
+
+
 def pixel_rays(camera, width, height):
     """origin(i, j), direction(i, j) of pixel-centre rays, near to far plane."""
     m = vtk.vtkMatrix4x4()

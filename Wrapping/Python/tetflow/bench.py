@@ -41,9 +41,15 @@ def load(name):
     """(label, tetrahedra) of a named dataset, 'demo', or a file."""
     import tetflow
     from .cli import select_array
-    if name == "demo":
-        from .demo import make_demo
-        data, array = make_demo(), "Density"
+    if name == "demo" or name.startswith("demo@"):
+        from .demo import MAX_SCALE, MIN_SCALE, make_demo
+        try:
+            scale = float(name[5:]) if "@" in name else 1.0
+        except ValueError:
+            scale = -1.0
+        if not MIN_SCALE <= scale <= MAX_SCALE:
+            raise TetFlowError("'%s': the demo scale after @ must be between %g and %g" % (name, MIN_SCALE, MAX_SCALE))
+        data, array = make_demo(scale), "Density"
     elif name in NAMED:
         path, q, array = NAMED[name]
         root = data_dir()
@@ -162,6 +168,54 @@ def boards_sweep(label, tets, prop, size, frames, boards_list, cost=1):
     return {"dataset": label, "tetrahedra": n, "size": list(size), "boards_sweep": rows}
 
 
+def sorts_bench(label, tets, frames):
+    """The circumscribing-sphere sort against the exact topological sort on
+    the Delaunay tetrahedralization (CGAL) of the mesh's points, where both
+    are exact: sort time per frame (the view-independent set-up, built on
+    the first frame, is not counted), and the largest difference between
+    their images (at 256x256)."""
+    import numpy as np
+    import tetflow
+    from vtkmodules.util import numpy_support
+    from .scene import make_camera, make_property
+    delaunay = tetflow.vtkCGALDelaunayTetrahedralizer()
+    delaunay.SetInputData(tets)
+    run(delaunay, "Delaunay tetrahedralization")
+    mesh = delaunay.GetOutput()
+    arr = mesh.GetPointData().GetScalars()
+    b = mesh.GetBounds()
+    diag = math.sqrt((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) or 1.0
+    prop = make_property(arr.GetRange(), None, None, diag / 10.0)
+    row = {"dataset": label, "delaunay_tetrahedra": mesh.GetNumberOfCells(), "sorts": {}}
+    images = {}
+    for method, name in ((1, "circumsphere"), (2, "topological")):
+        f = tetflow.vtkCompositionNetworkImageFilter()
+        f.SetInputData(mesh)
+        f.SetVolumeProperty(prop)
+        f.SetSortMethod(method)
+        f.SetSize(256, 256)
+        times = []
+        for k in range(frames + 1):
+            f.SetCamera(make_camera(b, 256, 256, 30.0 + 360.0 * k / frames, 20.0))
+            f.Update()
+            if k:
+                times.append(f.GetSortTime())
+        images[name] = numpy_support.vtk_to_numpy(f.GetOutput().GetPointData().GetScalars()).copy()
+        row["sorts"][name] = {"seconds_per_frame": sum(times) / len(times), "sort": f.GetSortName(),
+                              "cycle_breaks": f.GetNumberOfCycleBreaks()}
+    top, sph = row["sorts"]["topological"], row["sorts"]["circumsphere"]
+    row["topological_vs_circumsphere"] = top["seconds_per_frame"] / max(1e-12, sph["seconds_per_frame"])
+    row["max_image_difference"] = float(np.abs(images["circumsphere"] - images["topological"]).max())
+    print("%s: Delaunay tetrahedralization of its points, %d tetrahedra" % (label, row["delaunay_tetrahedra"]))
+    for name, r in row["sorts"].items():
+        print("  %-13s %10.2f ms/frame  %.1f M tets/s" % (name, 1e3 * r["seconds_per_frame"],
+                                                       mesh.GetNumberOfCells() / r["seconds_per_frame"] / 1e6))
+    print("  the circumsphere sort is %.1fx faster; images differ by at most %.2e (of 1)"
+          % (row["topological_vs_circumsphere"], row["max_image_difference"]))
+    sys.stdout.flush()
+    return row
+
+
 def cmd_bench(args):
     if not os.environ.get("DISPLAY") and not os.environ.get("TETFLOW_BENCH_NO_XVFB"):
         # Debian's VTK renders through X only: run ourselves inside Xvfb.
@@ -179,6 +233,14 @@ def cmd_bench(args):
         if k not in MAPPERS:
             raise TetFlowError("unknown mapper '%s' (choose from %s)" % (k, ", ".join(MAPPERS)))
     results = []
+    if args.sorts:
+        for name in (args.inputs or ["demo", "demo@2"]):
+            label, tets = load(name)
+            results.append(sorts_bench(label, tets, args.frames))
+        if args.json:
+            from .cli import write_json
+            write_json(args.json, {"results": results})
+        return 0
     if args.boards:
         try:
             boards_list = [int(b) for b in args.boards.split(",") if b.strip()]

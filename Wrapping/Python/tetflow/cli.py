@@ -81,10 +81,16 @@ def finite(name):
     return conv
 
 
+# Camera and opacity unless the command line says otherwise.
+GENERIC_VIEW = {"azimuth": 30.0, "elevation": 20.0, "zoom": 1.0, "opacity": None, "unit_fraction": 0.1}
+
+
 def load_input(args, progress):
     if args.input == "demo":
-        from .demo import make_demo
-        return make_demo(args.demo_scale)
+        from .demo import MAX_SCALE, MIN_SCALE, make_demo
+        if not MIN_SCALE <= args.demo_scale <= MAX_SCALE:
+            raise TetFlowError("--demo-scale must be between %g and %g, not %g" % (MIN_SCALE, MAX_SCALE, args.demo_scale))
+        return make_demo(args.demo_scale, watch=lambda mesher: progress.watch(mesher, "meshing"))
     return read_dataset(args.input, q=args.q, progress=progress)
 
 
@@ -130,10 +136,19 @@ def prepare(args, progress):
     rng = arr.GetRange()
     b = tets.GetBounds()
     diag = math.sqrt((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) or 1.0
-    unit = args.unit_distance if args.unit_distance else diag / 10.0
-    prop = make_property(rng, args.colormap, args.opacity, unit)
+    # The demo has its own look (a tent opacity about the free stream);
+    # anything given on the command line wins.
+    view = dict(GENERIC_VIEW)
+    if args.input == "demo":
+        from .demo import DEMO_VIEW, demo_opacity
+        view = dict(DEMO_VIEW, opacity=demo_opacity(rng))
+    for key in ("azimuth", "elevation", "zoom", "opacity"):
+        if getattr(args, key) is not None:
+            view[key] = getattr(args, key)
+    unit = args.unit_distance if args.unit_distance else diag * view["unit_fraction"]
+    prop = make_property(rng, args.colormap, view["opacity"], unit)
     w, h = args.size
-    cam = make_camera(b, w, h, args.azimuth, args.elevation, args.zoom, args.parallel)
+    cam = make_camera(b, w, h, view["azimuth"], view["elevation"], view["zoom"], args.parallel)
     f = tetflow.vtkCompositionNetworkImageFilter()
     f.SetInputData(tets)
     f.SetInputArrayToProcess(0, 0, 0, assoc if not pre.GetCellScalars() else 1, "Scalars")
@@ -325,9 +340,9 @@ def add_view_options(p):
     p.add_argument("--q", help="PLOT3D solution file (with a PLOT3D grid file as input)")
     p.add_argument("--array", help="point or cell array to render (vectors: magnitude)")
     p.add_argument("--size", type=str, default="512x512", help="image size WxH (default 512x512)")
-    p.add_argument("--azimuth", type=finite("--azimuth"), default=30.0)
-    p.add_argument("--elevation", type=finite("--elevation"), default=20.0)
-    p.add_argument("--zoom", type=finite("--zoom"), default=1.0)
+    p.add_argument("--azimuth", type=finite("--azimuth"), default=None, help="degrees (default 30)")
+    p.add_argument("--elevation", type=finite("--elevation"), default=None, help="degrees (default 20)")
+    p.add_argument("--zoom", type=finite("--zoom"), default=None, help="(default 1)")
     p.add_argument("--parallel", action="store_true", help="parallel projection")
     p.add_argument("--colormap", help="ParaView preset name or colour-map JSON file")
     p.add_argument("--opacity", help="opacity scale, or value:opacity points 'v:o,v:o,...'")
@@ -360,13 +375,16 @@ def build_parser():
     r.add_argument("--background", type=parse_background, default=[0.0, 0.0, 0.0])
     b = sub.add_parser("bench", help="time TetFlow against VTK's mappers in one process")
     b.add_argument("inputs", nargs="*",
-                   help="spx, bluntfin, post, comb, demo or files (default: spx bluntfin post)")
+                   help="spx, bluntfin, post, comb, demo, demo@SCALE or files (default: spx bluntfin post)")
     b.add_argument("--size", default="512x512")
     b.add_argument("--frames", type=int, default=3)
     b.add_argument("--mappers", default="tetflow,raycast,projected,zsweep")
     b.add_argument("--json", help="write the results as JSON")
     b.add_argument("--boards", help="instead, sweep the number of renderer boards, e.g. 1,2,4,8,16,36,64")
     b.add_argument("--partition-cost", choices=["cells", "area"], default="area")
+    b.add_argument("--sorts", action="store_true",
+                   help="instead, the circumsphere sort against the topological sort on the Delaunay "
+                        "tetrahedralization of each input's points (default inputs: demo demo@2)")
     e = sub.add_parser("estimate", help="the paper's PixelFlow performance estimate")
     e.add_argument("--preset", default="pixelflow")
     e.add_argument("--boards", type=int)
