@@ -9,11 +9,13 @@ set(classes
 
 # Internal kernels on flat arrays (not wrapped, not installed).
 set(private_sources
+  tetflowFragmentBatch.cxx
   tetflowPreparedMesh.cxx
   tetflowProjectedTetrahedraRasterizer.cxx
   tetflowTransferFunction.cxx
   tetflowVolumeRenderEngine.cxx)
 set(private_headers
+  tetflowFragmentBatch.h
   tetflowPreparedMesh.h
   tetflowProjectedTetrahedraRasterizer.h
   tetflowRadixSort.h

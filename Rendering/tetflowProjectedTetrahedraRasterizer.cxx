@@ -1,4 +1,5 @@
 #include "tetflowProjectedTetrahedraRasterizer.h"
+#include "tetflowFragmentBatch.h"
 #include "tetflowPreparedMesh.h"
 
 #include "vtkCamera.h"
@@ -137,6 +138,7 @@ struct ThreadStats
   vtkIdType ClassCounts[5] = { 0, 0, 0, 0, 0 };
   vtkIdType Triangles = 0;
   vtkIdType Fragments = 0;
+  FragmentBatch Batch;  // this thread's fragments not yet integrated
 };
 
 struct TileContext
@@ -156,7 +158,8 @@ struct TileContext
   int Width, Height, TileSize, TilesX;
 };
 
-// Composites the segment [tin, tout] of the pixel's ray under the pixel.
+// Queues the segment [tin, tout] of the pixel's ray, to be integrated and
+// composited under the pixel (in this order) when the batch is flushed.
 inline void ShadeSegment(const TileContext& ctx, const TetSetup& ts, int i, int j, double tin,
   double tout, ThreadStats& st)
 {
@@ -181,14 +184,11 @@ inline void ShadeSegment(const TileContext& ctx, const TetSetup& ts, int i, int 
     return;
   }
   const double s = ts.S(i, j), ds = ts.T(i, j);
-  const double sf = s + tin * ds, sb = s + tout * ds;
-  const double length = (tout - tin) * ctx.RayLength[pix];
-  double acc[4] = { out[0], out[1], out[2], out[3] };
-  ctx.TF->IntegrateSegment(sf, sb, length, acc);
-  out[0] = static_cast<float>(acc[0]);
-  out[1] = static_cast<float>(acc[1]);
-  out[2] = static_cast<float>(acc[2]);
-  out[3] = static_cast<float>(std::min(1.0, acc[3]));
+  if (st.Batch.Full())
+  {
+    st.Batch.Flush(*ctx.TF, ctx.RGBA);
+  }
+  st.Batch.Add(static_cast<int32_t>(pix), s + tin * ds, s + tout * ds, (tout - tin) * ctx.RayLength[pix]);
   ++st.Fragments;
 }
 
@@ -427,6 +427,7 @@ struct TileWorker
         }
       }
     }
+    st.Batch.Flush(*this->Ctx.TF, this->Ctx.RGBA);
   }
 };
 

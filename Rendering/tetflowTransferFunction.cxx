@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 namespace tetflow
@@ -146,8 +147,20 @@ void TransferFunction::Build(vtkVolumeProperty* property, const double range[2])
         static_cast<float>((this->RGBT[4 * i + 4 + c] - this->RGBT[4 * i + c]) / width);
     }
   }
-  // 4 buckets a node, at least 256: the lookup then walks about one node.
-  const size_t buckets = std::max<size_t>(256, 4 * n);
+  // 4 buckets a node, at least 256, and (up to 2^16) narrower than the
+  // closest two nodes: a bucket then holds at most one node, and the
+  // lookup steps at most once.
+  double closest = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k + 1 < n; ++k)
+  {
+    closest = std::min(closest, xs[k + 1] - xs[k]);
+  }
+  size_t buckets = std::max<size_t>(256, 4 * n);
+  const double whole = xs.back() - xs.front();
+  if (whole > 0.0 && closest > 0.0)
+  {
+    buckets = std::max(buckets, static_cast<size_t>(std::min(65536.0, std::ceil(1.01 * whole / closest))));
+  }
   const double span = xs.back() - xs.front();
   this->BucketScale = span > 0.0 ? static_cast<double>(buckets) / span : 0.0;
   this->Bucket.resize(buckets + 1);
@@ -160,6 +173,43 @@ void TransferFunction::Build(vtkVolumeProperty* property, const double range[2])
       ++i;
     }
     this->Bucket[k] = static_cast<int32_t>(span > 0.0 ? i : 0);
+  }
+
+  this->PadStart.assign(n + 1, xs.front());
+  this->PadNext.assign(n + 1, std::numeric_limits<double>::infinity());
+  for (int c = 0; c < 4; ++c)
+  {
+    this->PadValue[c].assign(n + 1, this->RGBT[c]);
+    this->PadSlope[c].assign(n + 1, 0.0);
+    this->PadValue[c][n] = this->RGBT[4 * (n - 1) + c];
+  }
+  this->PadNext[0] = xs.front();
+  this->PadStart[n] = xs.back();
+  for (size_t k = 1; k < n; ++k)
+  {
+    this->PadStart[k] = xs[k - 1];
+    this->PadNext[k] = xs[k];
+    for (int c = 0; c < 4; ++c)
+    {
+      this->PadValue[c][k] = this->RGBT[4 * (k - 1) + c];
+      this->PadSlope[c][k] = this->Slope[4 * (k - 1) + c];
+    }
+  }
+  this->PadBucket.resize(this->Bucket.size() + 1);
+  this->PadBucket[0] = 0;
+  for (size_t k = 0; k < this->Bucket.size(); ++k)
+  {
+    this->PadBucket[k + 1] = this->Bucket[k] + 1;
+  }
+  this->BucketFirst = this->PadBucket;
+  this->BucketNode.resize(this->PadBucket.size());
+  this->BucketSecondNode.resize(this->PadBucket.size());
+  for (size_t b = 0; b < this->PadBucket.size(); ++b)
+  {
+    const size_t first = static_cast<size_t>(this->PadBucket[b]);
+    this->BucketNode[b] = this->PadNext[first];
+    this->BucketSecondNode[b] =
+      first + 1 <= n ? this->PadNext[first + 1] : std::numeric_limits<double>::infinity();
   }
 }
 

@@ -33,6 +33,21 @@ struct TransferFunction
   std::vector<int32_t> Bucket;
   double BucketScale = 0.0;
 
+  // The same function padded for branch-free (vector) lookups: padded
+  // interval 0 is the constant below X[0], interval k (1..n-1) is
+  // [X[k-1], X[k]), interval n the constant from X[n-1] on.  The value in
+  // interval k is PadValue[c][k] + (s - PadStart[k]) PadSlope[c][k];
+  // PadNext[k] is where interval k + 1 starts (+inf for the last), and
+  // PadBucket[b + 1] is the padded interval at bucket b's start (PadBucket[0]:
+  // below X[0]).
+  std::vector<double> PadStart, PadNext, PadValue[4], PadSlope[4];
+  std::vector<int32_t> PadBucket;
+  // Per padded bucket (as PadBucket): its first padded interval, the node
+  // that ends it, and the node after that; a scalar in the bucket is in
+  // BucketFirst + (s >= BucketNode) if s < BucketSecondNode.
+  std::vector<int32_t> BucketFirst;
+  std::vector<double> BucketNode, BucketSecondNode;
+
   /** Samples component 0 of the property over [range[0], range[1]]. */
   void Build(vtkVolumeProperty* property, const double range[2]);
 

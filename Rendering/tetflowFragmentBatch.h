@@ -1,0 +1,52 @@
+// Fragments waiting to be integrated and composited (step VI in batches).
+//
+// Scan conversion appends one fragment per pixel a tetrahedron covers: the
+// pixel, the scalar at the ray's entry and exit, and the segment's length.
+// A segment's own colour and opacity do not depend on what lies in front of
+// or behind it, so a batch integrates all its fragments independently --
+// four at a time in AVX2 where the segment lies within one linear piece of
+// the transfer function and is at most moderately deep (optical depth <= 2,
+// nearly all fragments), one at a time in the scalar code otherwise -- and
+// only then composites them into the image, in the order they came (that
+// is the visibility order at every pixel).  The vector and scalar paths
+// compute the same formulas (tetflowRaySegmentIntegral.h).
+
+#ifndef tetflowFragmentBatch_h
+#define tetflowFragmentBatch_h
+
+#include <cstdint>
+
+namespace tetflow
+{
+struct TransferFunction;
+
+struct FragmentBatch
+{
+  static constexpr int Capacity = 512;
+  int Count = 0;
+  int32_t Pixel[Capacity];
+  double Front[Capacity];   // scalar where the ray enters the segment
+  double Back[Capacity];    // and where it leaves
+  double Length[Capacity];  // model-space length
+  double Color[4][Capacity];  // the integral: premultiplied r, g, b and opacity
+
+  bool Full() const { return this->Count == Capacity; }
+  void Add(int32_t pixel, double front, double back, double length)
+  {
+    this->Pixel[this->Count] = pixel;
+    this->Front[this->Count] = front;
+    this->Back[this->Count] = back;
+    this->Length[this->Count] = length;
+    ++this->Count;
+  }
+
+  /** Integrates every fragment, composites them front to back under the
+   *  float RGBA image in the order they were added, and empties the batch. */
+  void Flush(const TransferFunction& tf, float* rgba);
+};
+
+/** Whether the vector path (AVX2 and FMA) runs on this processor. */
+bool FragmentBatchUsesAVX2();
+}
+
+#endif
