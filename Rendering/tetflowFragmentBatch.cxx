@@ -129,12 +129,9 @@ TETFLOW_AVX2 inline void Gather4(const std::vector<double>* table, __m128i index
 // piece integrated and composited front to back within the fragment.  A
 // lane whose piece is deeper than 2 (outside the series and the
 // Gauss-Legendre rule) is left to the scalar code.
-TETFLOW_AVX2 void Integrate4(const TransferFunction& tf, FragmentBatch& b, int k)
+TETFLOW_AVX2 int Integrate4(const TransferFunction& tf, __m256d sf, __m256d sb, __m256d length, __m256d acc[4])
 {
   const __m256d one = _mm256_set1_pd(1.0), zero = _mm256_setzero_pd();
-  const __m256d sf = _mm256_loadu_pd(b.Front + k);
-  const __m256d sb = _mm256_loadu_pd(b.Back + k);
-  const __m256d length = _mm256_loadu_pd(b.Length + k);
   const __m256d ds = _mm256_sub_pd(sb, sf);
   const __m256d up = _mm256_cmp_pd(ds, zero, _CMP_GT_OQ), down = _mm256_cmp_pd(ds, zero, _CMP_LT_OQ);
   __m256d settled;
@@ -148,7 +145,7 @@ TETFLOW_AVX2 void Integrate4(const TransferFunction& tf, FragmentBatch& b, int k
   {
     value[c] = _mm256_fmadd_pd(_mm256_sub_pd(sf, start), slope[c], base[c]);
   }
-  __m256d acc[4] = { zero, zero, zero, zero };
+  acc[0] = acc[1] = acc[2] = acc[3] = zero;
   __m256d u0 = zero;
   __m256d active = settled;
   __m256d fail = _mm256_andnot_pd(settled, _mm256_castsi256_pd(_mm256_set1_epi64x(-1)));
@@ -221,30 +218,119 @@ TETFLOW_AVX2 void Integrate4(const TransferFunction& tf, FragmentBatch& b, int k
     Gather4(tf.PadSlope, index, slope);
     start = _mm256_i32gather_pd(tf.PadStart.data(), index, 8);
   }
-  for (int c = 0; c < 4; ++c)
-  {
-    _mm256_storeu_pd(b.Color[c] + k, acc[c]);
-  }
-  const int failed = _mm256_movemask_pd(fail);
-  for (int lane = 0; failed && lane < 4; ++lane)
-  {
-    if (failed & (1 << lane))
-    {
-      IntegrateOne(tf, b, k + lane);
-    }
-  }
+  return _mm256_movemask_pd(fail);
 }
 
+// One linear piece per lane (the common case): front and back in the same
+// interval, found in an earlier pass.  Returns the lanes that are not
+// (several pieces, or deeper than 2): those are left to Integrate4.
+TETFLOW_AVX2 int IntegrateSinglePiece4(const TransferFunction& tf, __m128i index, __m256d simple,
+  __m256d sf, __m256d sb, __m256d length, __m256d out[4])
+{
+  const __m256d one = _mm256_set1_pd(1.0);
+  const __m256d w = _mm256_sub_pd(sf, _mm256_i32gather_pd(tf.PadStart.data(), index, 8));
+  const __m256d ds = _mm256_sub_pd(sb, sf);
+  __m256d front[4], back[4];
+  for (int c = 0; c < 4; ++c)
+  {
+    const __m256d slope = _mm256_i32gather_pd(tf.PadSlope[c].data(), index, 8);
+    front[c] = _mm256_fmadd_pd(w, slope, _mm256_i32gather_pd(tf.PadValue[c].data(), index, 8));
+    back[c] = _mm256_fmadd_pd(ds, slope, front[c]);
+  }
+  const __m256d da = _mm256_mul_pd(front[3], length), db = _mm256_mul_pd(back[3], length);
+  const __m256d thin = _mm256_and_pd(_mm256_cmp_pd(da, _mm256_set1_pd(0.1), _CMP_LE_OQ),
+    _mm256_cmp_pd(db, _mm256_set1_pd(0.1), _CMP_LE_OQ));
+  const __m256d moderate = _mm256_and_pd(_mm256_cmp_pd(da, _mm256_set1_pd(2.0), _CMP_LE_OQ),
+    _mm256_cmp_pd(db, _mm256_set1_pd(2.0), _CMP_LE_OQ));
+  const __m256d ok = _mm256_and_pd(simple, moderate);
+  const __m256d zeta = Exp4(_mm256_mul_pd(_mm256_set1_pd(-0.5), _mm256_add_pd(da, db)));
+  __m256d psi = Thin4(da, db);
+  if (_mm256_movemask_pd(_mm256_andnot_pd(thin, ok)))
+  {
+    psi = _mm256_blendv_pd(GaussLegendre4(da, db), psi, thin);
+  }
+  const __m256d wf = _mm256_sub_pd(one, psi), wb = _mm256_sub_pd(psi, zeta);
+  for (int c = 0; c < 3; ++c)
+  {
+    out[c] = _mm256_fmadd_pd(front[c], wf, _mm256_mul_pd(back[c], wb));
+  }
+  out[3] = _mm256_sub_pd(one, zeta);
+  return 0xF & ~_mm256_movemask_pd(ok);
+}
+
+// In passes over the batch, each a short loop whose iterations do not
+// depend on each other (so that the processor overlaps them): the
+// intervals of every fragment's ends; the one-piece integral of every
+// fragment; then the general walk for the few left, compacted.
 TETFLOW_AVX2 void IntegrateAVX2(const TransferFunction& tf, FragmentBatch& b)
 {
   const int n4 = b.Count & ~3;
+  alignas(32) int32_t index[FragmentBatch::Capacity];
+  alignas(32) double simple[FragmentBatch::Capacity];
   for (int k = 0; k < n4; k += 4)
   {
-    Integrate4(tf, b, k);
+    __m256d settledFront, settledBack;
+    const __m128i inf = Interval4(tf, _mm256_loadu_pd(b.Front + k), settledFront);
+    const __m128i inb = Interval4(tf, _mm256_loadu_pd(b.Back + k), settledBack);
+    const __m256d same = _mm256_castsi256_pd(_mm256_cvtepi32_epi64(_mm_cmpeq_epi32(inf, inb)));
+    _mm_store_si128(reinterpret_cast<__m128i*>(index + k), inf);
+    _mm256_store_pd(simple + k, _mm256_and_pd(same, _mm256_and_pd(settledFront, settledBack)));
+  }
+  int left[FragmentBatch::Capacity];
+  int nleft = 0;
+  for (int k = 0; k < n4; k += 4)
+  {
+    __m256d out[4];
+    const int rest = IntegrateSinglePiece4(tf, _mm_load_si128(reinterpret_cast<const __m128i*>(index + k)),
+      _mm256_load_pd(simple + k), _mm256_loadu_pd(b.Front + k), _mm256_loadu_pd(b.Back + k),
+      _mm256_loadu_pd(b.Length + k), out);
+    for (int c = 0; c < 4; ++c)
+    {
+      _mm256_storeu_pd(b.Color[c] + k, out[c]);
+    }
+    for (int lane = 0; rest && lane < 4; ++lane)
+    {
+      if (rest & (1 << lane))
+      {
+        left[nleft++] = k + lane;
+      }
+    }
   }
   for (int k = n4; k < b.Count; ++k)
   {
-    IntegrateOne(tf, b, k);
+    left[nleft++] = k;
+  }
+  int k = 0;
+  for (; k + 4 <= nleft; k += 4)
+  {
+    const int* f = left + k;
+    __m256d out[4];
+    const int failed = Integrate4(tf, _mm256_setr_pd(b.Front[f[0]], b.Front[f[1]], b.Front[f[2]], b.Front[f[3]]),
+      _mm256_setr_pd(b.Back[f[0]], b.Back[f[1]], b.Back[f[2]], b.Back[f[3]]),
+      _mm256_setr_pd(b.Length[f[0]], b.Length[f[1]], b.Length[f[2]], b.Length[f[3]]), out);
+    alignas(32) double lanes[4][4];
+    for (int c = 0; c < 4; ++c)
+    {
+      _mm256_store_pd(lanes[c], out[c]);
+    }
+    for (int lane = 0; lane < 4; ++lane)
+    {
+      if (failed & (1 << lane))
+      {
+        IntegrateOne(tf, b, f[lane]);
+      }
+      else
+      {
+        for (int c = 0; c < 4; ++c)
+        {
+          b.Color[c][f[lane]] = lanes[c][lane];
+        }
+      }
+    }
+  }
+  for (; k < nleft; ++k)
+  {
+    IntegrateOne(tf, b, left[k]);
   }
 }
 #endif

@@ -8,16 +8,73 @@
 
 #include <algorithm>
 #include <functional>
-#include <queue>
 
 vtkStandardNewMacro(vtkTopologicalVisibilitySort);
+
+namespace
+{
+// A priority queue of integers 0..n-1: a bitmap with one summary level per
+// 64 words, so that the smallest member is found by descending the levels
+// with one count-trailing-zeros each.
+struct RankQueue
+{
+  std::vector<std::vector<uint64_t>>& Levels;  // [0]: one bit per rank
+
+  void Reset(size_t n)
+  {
+    Levels.clear();
+    do
+    {
+      n = (n + 63) / 64;
+      Levels.emplace_back(n, 0);
+    } while (n > 1);
+  }
+  void Push(uint32_t r)
+  {
+    for (auto& level : Levels)
+    {
+      uint64_t& word = level[r >> 6];
+      const bool wasEmpty = word == 0;
+      word |= uint64_t(1) << (r & 63);
+      if (!wasEmpty)
+      {
+        return;
+      }
+      r >>= 6;
+    }
+  }
+  bool Pop(uint32_t& r)
+  {
+    if (Levels.back()[0] == 0)
+    {
+      return false;
+    }
+    uint32_t index = 0;
+    for (size_t l = Levels.size(); l-- > 0;)
+    {
+      index = (index << 6) | static_cast<uint32_t>(__builtin_ctzll(Levels[l][index]));
+    }
+    r = index;
+    for (auto& level : Levels)
+    {
+      uint64_t& word = level[index >> 6];
+      word &= ~(uint64_t(1) << (index & 63));
+      if (word != 0)
+      {
+        break;
+      }
+      index >>= 6;
+    }
+    return true;
+  }
+};
+}
 
 void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mesh,
   const tetflow::ViewPoint& view, std::vector<int32_t>& frontToBack)
 {
   const vtkIdType n = mesh.NumberOfTets;
   const std::vector<int32_t>& nb = mesh.Neighbors();
-  vtkCircumsphereVisibilitySort::ComputeKeys(mesh, view, this->Keys);
   this->Behind.assign(n, 0);
   this->InDegree.assign(n, 0);
 
@@ -108,14 +165,26 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
     }
   }
 
-  // Kahn's algorithm, ready cells taken by power distance.
-  using Entry = std::pair<float, int32_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> ready;
+  // Kahn's algorithm, the nearest ready cell (by power distance) first:
+  // where the relations leave the order open (rays through an edge or a
+  // vertex, where no face is crossed) depth decides.  The ready cells wait
+  // in a bitmap over their distance ranks: the nearest is found in four
+  // word lookups, as a binary heap would give it but without its O(log n)
+  // cache misses.
+  vtkCircumsphereVisibilitySort::ComputeKeys(mesh, view, this->Keys);
+  tetflow::RadixSortByKey(this->Keys, this->ByKey);
+  this->Rank.resize(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    this->Rank[this->ByKey[i]] = static_cast<int32_t>(i);
+  }
+  RankQueue ready{ this->ReadyBits };
+  ready.Reset(static_cast<size_t>(n));
   for (vtkIdType t = 0; t < n; ++t)
   {
     if (this->InDegree[t] == 0)
     {
-      ready.emplace(this->Keys[t], static_cast<int32_t>(t));
+      ready.Push(this->Rank[t]);
     }
   }
   std::vector<uint8_t> done(n, 0);
@@ -127,10 +196,10 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
   while (static_cast<vtkIdType>(frontToBack.size()) < n)
   {
     int32_t t = -1;
-    while (!ready.empty())
+    uint32_t rank;
+    while (ready.Pop(rank))
     {
-      const int32_t c = ready.top().second;
-      ready.pop();
+      const int32_t c = this->ByKey[rank];
       if (!done[c])
       {
         t = c;
@@ -146,7 +215,6 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
       // broken.
       if (!haveByKey)
       {
-        tetflow::RadixSortByKey(this->Keys, this->ByKey);
         haveByKey = true;
         this->Visit.assign(n, 0);
       }
@@ -225,7 +293,7 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
         const int32_t u = nb[4 * t + k];
         if (--this->InDegree[u] == 0 && !done[u])
         {
-          ready.emplace(this->Keys[u], u);
+          ready.Push(this->Rank[u]);
         }
       }
     }
@@ -234,7 +302,7 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
       const int32_t u = this->ExtraNext[e];
       if (--this->InDegree[u] == 0 && !done[u])
       {
-        ready.emplace(this->Keys[u], u);
+        ready.Push(this->Rank[u]);
       }
     }
   }

@@ -56,6 +56,8 @@ private:
   std::vector<int32_t> InDegree;
   std::vector<int32_t> ByKey;
   std::vector<int32_t> Visit;
+  std::vector<int32_t> Rank;     // position of each cell in ByKey
+  std::vector<std::vector<uint64_t>> ReadyBits;  // Kahn's ready cells: a bitmap over ranks, by level
   // Ray constraints as adjacency lists (CSR): successors and predecessors.
   std::vector<int32_t> ExtraNextStart, ExtraNext, ExtraPrevStart, ExtraPrev;
 
