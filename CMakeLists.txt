@@ -16,7 +16,7 @@ include(CTest)
 
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
-  FiltersCore FiltersGeneral FiltersGeometry FiltersSources
+  FiltersCore FiltersExtraction FiltersGeneral FiltersGeometry FiltersSources ParallelCore ParallelMPI
   IOCore IOLegacy IOXML IOExodus IOParallel IOImage
   ImagingCore RenderingCore RenderingVolume RenderingOpenGL2 RenderingVolumeOpenGL2
   WrappingPythonCore Python)

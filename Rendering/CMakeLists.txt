@@ -4,6 +4,7 @@ set(classes
   vtkCompositionNetworkImageFilter
   vtkCompositionNetworkPass
   vtkCompositionNetworkVolumeMapper
+  vtkPCompositionNetworkImageFilter
   vtkTetFlowVisibilitySort
   vtkTopologicalVisibilitySort)
 

@@ -173,7 +173,8 @@ bool VolumeRenderEngine::Render(vtkVolumeProperty* property, vtkCamera* camera,
     this->BoardOrder.assign(1, 0);
     this->LoadBalance = this->ReplicationFactor = 1.0;
     const bool ok = this->Rasterizer.Render(mesh, this->TF, this->Sorts[this->SortFor(mesh, this->SortReason)], camera,
-      modelToWorld, width, height, depth, rgba, this->BoardStats[0], error);
+      modelToWorld, width, height, depth, rgba, this->BoardStats[0], error,
+      this->ClipBox.size() == 6 ? this->ClipBox.data() : nullptr);
     this->Stats = this->BoardStats[0];
     return ok;
   }

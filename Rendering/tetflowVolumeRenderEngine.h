@@ -50,6 +50,11 @@ public:
     int width, int height, const float* depth, float* rgba, std::string& error);
 
   SortMethod Method = SortMethod::Automatic;
+  /** With one renderer: the box (xmin, xmax, ymin, ymax, zmin, zmax) every
+   *  ray segment is clipped to, as a board of a partition clips to its
+   *  region (a distributed board, vtkPCompositionNetworkImageFilter); empty
+   *  for none. */
+  std::vector<double> ClipBox;
   /** Renderer boards (regions of vtkObjectSpacePartitioner), 1..4096. */
   int NumberOfRenderers = 1;
   int PartitionMethod = 0;  // vtkObjectSpacePartitioner::KD_TREE or SLABS

@@ -28,6 +28,8 @@ vtkStandardNewMacro(vtkCompositionNetworkImageFilter);
 vtkCxxSetObjectMacro(vtkCompositionNetworkImageFilter, Camera, vtkCamera);
 vtkCxxSetObjectMacro(vtkCompositionNetworkImageFilter, VolumeProperty, vtkVolumeProperty);
 vtkCxxSetObjectMacro(vtkCompositionNetworkImageFilter, ModelMatrix, vtkMatrix4x4);
+vtkCxxSetObjectMacro(vtkCompositionNetworkImageFilter, ColorTransferFunction, vtkColorTransferFunction);
+vtkCxxSetObjectMacro(vtkCompositionNetworkImageFilter, ScalarOpacityFunction, vtkPiecewiseFunction);
 
 vtkCompositionNetworkImageFilter::vtkCompositionNetworkImageFilter()
   : Engine(new tetflow::VolumeRenderEngine)
@@ -44,6 +46,8 @@ vtkCompositionNetworkImageFilter::~vtkCompositionNetworkImageFilter()
   this->SetCamera(nullptr);
   this->SetVolumeProperty(nullptr);
   this->SetModelMatrix(nullptr);
+  this->SetColorTransferFunction(nullptr);
+  this->SetScalarOpacityFunction(nullptr);
   this->Preprocessor->Delete();
 }
 
@@ -78,6 +82,14 @@ vtkMTimeType vtkCompositionNetworkImageFilter::GetMTime()
   if (this->ModelMatrix)
   {
     t = std::max(t, this->ModelMatrix->GetMTime());
+  }
+  if (this->ColorTransferFunction)
+  {
+    t = std::max(t, this->ColorTransferFunction->GetMTime());
+  }
+  if (this->ScalarOpacityFunction)
+  {
+    t = std::max(t, this->ScalarOpacityFunction->GetMTime());
   }
   return t;
 }
@@ -136,25 +148,80 @@ void FitClippingRange(vtkCamera* camera, const double bounds[6], vtkMatrix4x4* m
 }
 }
 
-int vtkCompositionNetworkImageFilter::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+vtkCamera* vtkCompositionNetworkImageFilter::GetActiveCamera()
 {
-  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
-  vtkImageData* output = vtkImageData::GetData(outputVector);
-  if (!this->Camera || !this->VolumeProperty)
+  if (this->Camera)
   {
-    vtkErrorMacro("A camera and a volume property are required.");
-    return 0;
+    return this->Camera;
+  }
+  vtkCamera* c = this->InternalCamera;
+  c->SetPosition(this->CameraPosition);
+  c->SetFocalPoint(this->CameraFocalPoint);
+  c->SetViewUp(this->CameraViewUp);
+  c->SetViewAngle(this->CameraViewAngle);
+  c->SetParallelProjection(this->CameraParallelProjection);
+  c->SetParallelScale(this->CameraParallelScale);
+  return c;
+}
+
+vtkVolumeProperty* vtkCompositionNetworkImageFilter::GetActiveVolumeProperty()
+{
+  if (this->VolumeProperty)
+  {
+    return this->VolumeProperty;
+  }
+  if (!this->ColorTransferFunction || !this->ScalarOpacityFunction)
+  {
+    return nullptr;
+  }
+  vtkVolumeProperty* p = this->InternalProperty;
+  if (p->GetRGBTransferFunction(0) != this->ColorTransferFunction)
+  {
+    p->SetColor(0, this->ColorTransferFunction);
+  }
+  if (p->GetScalarOpacity(0) != this->ScalarOpacityFunction)
+  {
+    p->SetScalarOpacity(0, this->ScalarOpacityFunction);
+  }
+  p->SetScalarOpacityUnitDistance(0, this->ScalarOpacityUnitDistance);
+  p->SetInterpolationTypeToLinear();
+  return p;
+}
+
+bool vtkCompositionNetworkImageFilter::CheckParameters()
+{
+  if (!this->GetActiveCamera() || !this->GetActiveVolumeProperty())
+  {
+    vtkErrorMacro("A camera and a volume property (or a colour transfer function and a scalar "
+                  "opacity function) are required.");
+    return false;
+  }
+  if (!(this->ScalarOpacityUnitDistance > 0.0) && !this->VolumeProperty)
+  {
+    vtkErrorMacro("ScalarOpacityUnitDistance must be positive, not " << this->ScalarOpacityUnitDistance << ".");
+    return false;
   }
   if (this->Size[0] < 1 || this->Size[1] < 1 || this->Size[0] > 16384 || this->Size[1] > 16384)
   {
     vtkErrorMacro("Image size " << this->Size[0] << " x " << this->Size[1]
                                 << " is outside 1..16384.");
-    return 0;
+    return false;
   }
   if (this->NumberOfRenderers < 1 || this->NumberOfRenderers > 4096)
   {
     vtkErrorMacro("NumberOfRenderers " << this->NumberOfRenderers << " is outside 1..4096.");
+    return false;
+  }
+  return true;
+}
+
+int vtkCompositionNetworkImageFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  if (!this->CheckParameters())
+  {
     return 0;
   }
   if (!input)
@@ -162,7 +229,18 @@ int vtkCompositionNetworkImageFilter::RequestData(
     vtkErrorMacro("No input.");
     return 0;
   }
+  vtkUnstructuredGrid* tets = this->PrepareTetrahedra(input);
+  if (!tets)
+  {
+    return 0;
+  }
+  double bounds[6];
+  tets->GetBounds(bounds);
+  return this->RenderTetrahedra(tets, this->Preprocessor->GetCellScalars(), bounds, nullptr, output) ? 1 : 0;
+}
 
+vtkUnstructuredGrid* vtkCompositionNetworkImageFilter::PrepareTetrahedra(vtkDataSet* input)
+{
   // Step I (cached by the pipeline while the input and the array choice
   // stay the same).
   const auto start = std::chrono::steady_clock::now();
@@ -196,7 +274,7 @@ int vtkCompositionNetworkImageFilter::RequestData(
     this->Preprocessor->GetExecutive()->GetNumberOfOutputPorts() == 0)
   {
     vtkErrorMacro("Preprocessing failed.");
-    return 0;
+    return nullptr;
   }
   vtkUnstructuredGrid* tets = this->Preprocessor->GetOutput();
   vtkDataArray* scalars = this->Preprocessor->GetCellScalars()
@@ -205,50 +283,75 @@ int vtkCompositionNetworkImageFilter::RequestData(
   if (!scalars || tets->GetNumberOfPoints() == 0)
   {
     vtkErrorMacro("The input has nothing to render (no 3D cells or no scalars).");
-    return 0;
-  }
-  std::string error;
-  if (!this->Engine->SetInput(tets, scalars, error))
-  {
-    vtkErrorMacro("Cannot prepare the mesh: " << error);
-    return 0;
+    return nullptr;
   }
   this->PreprocessTime = tets->GetMTime() != before
     ? std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
     : 0.0;
+  return tets;
+}
 
-  vtkNew<vtkCamera> camera;
-  camera->DeepCopy(this->Camera);
-  if (this->ResetClippingRange)
-  {
-    double bounds[6];
-    tets->GetBounds(bounds);
-    FitClippingRange(camera, bounds, this->ModelMatrix);
-  }
-
+bool vtkCompositionNetworkImageFilter::RenderTetrahedra(vtkUnstructuredGrid* tets, bool cellScalars,
+  const double fitBounds[6], const double* clipBox, vtkImageData* output)
+{
   const int w = this->Size[0], h = this->Size[1];
   output->SetExtent(0, w - 1, 0, h - 1, 0, 0);
   vtkNew<vtkFloatArray> rgba;
   rgba->SetName("RGBA");
   rgba->SetNumberOfComponents(4);
   rgba->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
+  output->GetPointData()->SetScalars(rgba);
+  vtkDataArray* scalars = cellScalars ? tets->GetCellData()->GetScalars() : tets->GetPointData()->GetScalars();
+  if (tets->GetNumberOfCells() == 0)
+  {
+    // (A distributed board whose region is empty.)
+    std::fill(rgba->GetPointer(0), rgba->GetPointer(0) + 4 * static_cast<size_t>(w) * h, 0.0f);
+    return true;
+  }
+  std::string error;
+  if (!scalars || !this->Engine->SetInput(tets, scalars, error))
+  {
+    vtkErrorMacro("Cannot prepare the mesh: " << (scalars ? error : std::string("no scalars")));
+    return false;
+  }
+  vtkNew<vtkCamera> camera;
+  camera->DeepCopy(this->GetActiveCamera());
+  if (this->ResetClippingRange)
+  {
+    FitClippingRange(camera, fitBounds, this->ModelMatrix);
+  }
   this->Engine->Method = static_cast<tetflow::SortMethod>(this->SortMethod);
   this->Engine->NumberOfRenderers = this->NumberOfRenderers;
   this->Engine->PartitionMethod = this->PartitionMethod;
   this->Engine->PartitionCost = this->PartitionCost;
   this->Engine->NetworkTiming = this->NetworkTiming;
+  this->Engine->ClipBox.assign(clipBox, clipBox ? clipBox + 6 : clipBox);
   this->UpdateProgress(0.3);
   this->Engine->SetProgress([this](double p) { this->UpdateProgress(0.3 + 0.7 * p); });
-  const bool rendered = this->Engine->Render(this->VolumeProperty, camera, this->ModelMatrix, w, h, nullptr,
-        rgba->GetPointer(0), error);
+  const bool rendered = this->Engine->Render(this->GetActiveVolumeProperty(), camera, this->ModelMatrix, w, h,
+    nullptr, rgba->GetPointer(0), error);
   this->Engine->SetProgress(nullptr);
+  this->Engine->ClipBox.clear();
   if (!rendered)
   {
     vtkErrorMacro("Rendering failed: " << error);
-    return 0;
+    return false;
   }
-  output->GetPointData()->SetScalars(rgba);
-  return 1;
+  return true;
+}
+
+void vtkCompositionNetworkImageFilter::SetNetworkTopology(int topology)
+{
+  if (topology != this->Engine->Network->GetTopology())
+  {
+    this->Engine->Network->SetTopology(topology);
+    this->Modified();
+  }
+}
+
+int vtkCompositionNetworkImageFilter::GetNetworkTopology()
+{
+  return this->Engine->Network->GetTopology();
 }
 
 double vtkCompositionNetworkImageFilter::GetLoadBalance()

@@ -26,17 +26,21 @@
 #define vtkCompositionNetworkImageFilter_h
 
 #include "tetflowRenderingModule.h"
+#include "vtkCamera.h"  // for vtkNew
 #include "vtkImageAlgorithm.h"
+#include "vtkNew.h"
+#include "vtkVolumeProperty.h"  // for vtkNew
 
 #include <memory>
 #include <string>
 
-class vtkCamera;
+class vtkColorTransferFunction;
 class vtkCompositionNetworkSimulator;
 class vtkImageData;
 class vtkMatrix4x4;
+class vtkPiecewiseFunction;
 class vtkTetrahedralMeshPreprocessor;
-class vtkVolumeProperty;
+class vtkUnstructuredGrid;
 
 namespace tetflow
 {
@@ -68,6 +72,48 @@ public:
   /** Transfer functions and unit distance (required). */
   virtual void SetVolumeProperty(vtkVolumeProperty*);
   vtkGetObjectMacro(VolumeProperty, vtkVolumeProperty);
+  ///@}
+
+  ///@{
+  /**
+   * Without a Camera object, the camera is made from these (the view
+   * properties a ParaView proxy passes): position, focal point, view up,
+   * view angle (degrees), parallel projection and its scale.  Defaults are
+   * vtkCamera's.
+   */
+  vtkSetVector3Macro(CameraPosition, double);
+  vtkGetVector3Macro(CameraPosition, double);
+  vtkSetVector3Macro(CameraFocalPoint, double);
+  vtkGetVector3Macro(CameraFocalPoint, double);
+  vtkSetVector3Macro(CameraViewUp, double);
+  vtkGetVector3Macro(CameraViewUp, double);
+  vtkSetMacro(CameraViewAngle, double);
+  vtkGetMacro(CameraViewAngle, double);
+  vtkSetMacro(CameraParallelProjection, bool);
+  vtkGetMacro(CameraParallelProjection, bool);
+  vtkSetMacro(CameraParallelScale, double);
+  vtkGetMacro(CameraParallelScale, double);
+  ///@}
+
+  ///@{
+  /**
+   * Without a VolumeProperty object, the property is made from these: a
+   * colour transfer function (ParaView's colour map, a
+   * vtkDiscretizableColorTransferFunction, will do), a scalar opacity
+   * function and the unit distance (default 1).
+   */
+  virtual void SetColorTransferFunction(vtkColorTransferFunction*);
+  vtkGetObjectMacro(ColorTransferFunction, vtkColorTransferFunction);
+  virtual void SetScalarOpacityFunction(vtkPiecewiseFunction*);
+  vtkGetObjectMacro(ScalarOpacityFunction, vtkPiecewiseFunction);
+  vtkSetMacro(ScalarOpacityUnitDistance, double);
+  vtkGetMacro(ScalarOpacityUnitDistance, double);
+  ///@}
+
+  ///@{
+  /** The topology of the composition network (GetNetwork()->SetTopology). */
+  void SetNetworkTopology(int topology);
+  int GetNetworkTopology();
   ///@}
 
   ///@{
@@ -192,8 +238,32 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  /** The camera and property in use: the objects, else those made from
+   *  the vectors and functions (null if neither is complete). */
+  vtkCamera* GetActiveCamera();
+  vtkVolumeProperty* GetActiveVolumeProperty();
+  bool CheckParameters();
+  /** Step I on the input: its tetrahedra (cached), or null after an error. */
+  vtkUnstructuredGrid* PrepareTetrahedra(vtkDataSet* input);
+  /** Steps II-VII of tets into output (Size, "RGBA"), the near and far
+   *  planes fitted to fitBounds, every ray segment clipped to clipBox if
+   *  given (one board of a distributed partition). */
+  bool RenderTetrahedra(vtkUnstructuredGrid* tets, bool cellScalars, const double fitBounds[6],
+    const double* clipBox, vtkImageData* output);
+
   vtkCamera* Camera = nullptr;
   vtkVolumeProperty* VolumeProperty = nullptr;
+  double CameraPosition[3] = { 0, 0, 1 };
+  double CameraFocalPoint[3] = { 0, 0, 0 };
+  double CameraViewUp[3] = { 0, 1, 0 };
+  double CameraViewAngle = 30.0;
+  bool CameraParallelProjection = false;
+  double CameraParallelScale = 1.0;
+  vtkColorTransferFunction* ColorTransferFunction = nullptr;
+  vtkPiecewiseFunction* ScalarOpacityFunction = nullptr;
+  double ScalarOpacityUnitDistance = 1.0;
+  vtkNew<vtkCamera> InternalCamera;
+  vtkNew<vtkVolumeProperty> InternalProperty;
   vtkMatrix4x4* ModelMatrix = nullptr;
   int Size[2] = { 512, 512 };
   int NumberOfRenderers = 1;
@@ -204,9 +274,10 @@ protected:
   bool ResetClippingRange = true;
   double PreprocessTime = 0.0;
 
-private:
   std::unique_ptr<tetflow::VolumeRenderEngine> Engine;
   vtkTetrahedralMeshPreprocessor* Preprocessor;
+
+private:
   std::string SortNameCache, SortReasonCache, ArrayRequestKey;
 
   vtkCompositionNetworkImageFilter(const vtkCompositionNetworkImageFilter&) = delete;
