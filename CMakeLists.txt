@@ -14,6 +14,53 @@ option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 include(GNUInstallDirs)
 include(CTest)
 
+# The ParaView plugin is a second build of the same modules against
+# ParaView's VTK (9.2 in ParaView 5.11): configure a separate build tree with
+# -DTETFLOW_PARAVIEW_PLUGIN=ON (./build.sh does, into build/paraview).
+option(TETFLOW_PARAVIEW_PLUGIN "Build the ParaView plugin TetFlow instead of the VTK modules" OFF)
+if (TETFLOW_PARAVIEW_PLUGIN)
+  # Debian 12's python3-paraview conflicts with python3-vtk9 (both own
+  # dist-packages/vtkmodules), so it is not installed (./build.sh unpacks it
+  # privately for pvbatch); ParaView's CMake package still checks that its
+  # Python extension modules exist.  The plugin links none of them: that one
+  # check becomes a note, every other message is passed on unchanged.
+  function (message mode)
+    if (mode STREQUAL "FATAL_ERROR" AND "${ARGN}" MATCHES "dist-packages/(vtkmodules|paraview)/|/bin/pvpython\"")
+      if (NOT tetflow_noted_python)
+        set(tetflow_noted_python 1 PARENT_SCOPE)
+        _message(STATUS "TetFlow: ParaView's Python modules are not installed (the plugin needs none)")
+      endif ()
+      return ()
+    endif ()
+    _message(${mode} ${ARGN})
+  endfunction ()
+  find_package(ParaView 5.11 REQUIRED)
+  # ParaView's module hierarchy files (wrapping needs them) ship in
+  # python3-paraview too: point the modules at the unpacked copy.
+  set(TETFLOW_PARAVIEW_PYTHON_ROOT "" CACHE PATH "python3-paraview unpacked with dpkg-deb -x")
+  if (TETFLOW_PARAVIEW_PYTHON_ROOT)
+    get_property(tetflow_imported DIRECTORY PROPERTY IMPORTED_TARGETS)
+    foreach (target IN LISTS tetflow_imported)
+      get_property(hierarchy TARGET "${target}" PROPERTY INTERFACE_vtk_module_hierarchy)
+      if (hierarchy AND NOT EXISTS "${hierarchy}")
+        set_property(TARGET "${target}" PROPERTY INTERFACE_vtk_module_hierarchy
+          "${TETFLOW_PARAVIEW_PYTHON_ROOT}${hierarchy}")
+      endif ()
+    endforeach ()
+  endif ()
+  paraview_plugin_scan(
+    PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/ParaViewPlugin/paraview.plugin"
+    PROVIDES_PLUGINS  tetflow_plugins
+    ENABLE_BY_DEFAULT ON)
+  paraview_plugin_build(
+    PLUGINS             ${tetflow_plugins}
+    RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
+    AUTOLOAD            ${tetflow_plugins})
+  return()
+endif ()
+
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   FiltersCore FiltersExtraction FiltersGeneral FiltersGeometry FiltersSources ParallelCore ParallelMPI
