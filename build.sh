@@ -8,7 +8,9 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 build="${TETFLOW_BUILD_DIR:-$here/build}"
 prefix="${TETFLOW_PREFIX:-/usr/local}"
 packages=(cmake ninja-build g++ pkg-config libvtk9-dev python3-vtk9 python3-numpy python3-matplotlib python3-scipy
-  libcgal-dev libtet1.5-dev tetgen libopenexr-dev openexr xvfb xauth)
+  libcgal-dev libtet1.5-dev tetgen libopenexr-dev openexr xvfb xauth openmpi-bin libopenmpi-dev python3-mpi4py
+  paraview paraview-dev qtbase5-dev qttools5-dev libqt5svg5-dev libqt5x11extras5-dev qtxmlpatterns5-dev-tools
+  libqt5opengl5-dev)
 
 as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
 
@@ -24,7 +26,35 @@ install_packages() {
   fi
 }
 
+# python3-paraview cannot be installed beside python3-vtk9 (both own
+# dist-packages/vtkmodules): unpack it privately, for the plugin's build
+# (ParaView's module hierarchies) and for pvbatch/pvpython.
+fetch_paraview_python() {
+  local root="$build/paraview-python"
+  [ -d "$root/usr/lib/python3/dist-packages/paraview" ] && return
+  local version
+  version="$(dpkg-query -W -f='${Version}' paraview)"
+  mkdir -p "$build/debs"
+  (cd "$build/debs" && rm -f python3-paraview_*.deb && apt-get download -qq "python3-paraview=$version")
+  rm -rf "$root.part"
+  dpkg-deb -x "$build/debs"/python3-paraview_*.deb "$root.part"
+  mv "$root.part" "$root"
+}
+
+# The ParaView plugin: the same modules built against ParaView's VTK.
+build_plugin() {
+  fetch_paraview_python
+  if [ ! -f "$build/paraview/build.ninja" ]; then
+    cmake -S "$here" -B "$build/paraview" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX="$prefix" \
+      -DTETFLOW_PARAVIEW_PLUGIN=ON -DTETFLOW_PARAVIEW_PYTHON_ROOT="$build/paraview-python" -DBUILD_TESTING=OFF
+  fi
+  cmake --build "$build/paraview" -j "$(nproc)"
+  as_root cmake --install "$build/paraview" > /dev/null
+}
+
 build_and_install() {
+  mkdir -p "$build"
+  build_plugin
   if [ ! -f "$build/build.ninja" ]; then
     cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX="$prefix" \
       -DTETFLOW_DATA_DIR="${TETFLOW_DATA:-$here/../shared/data}"

@@ -1,5 +1,6 @@
 # The plugin: the same module sources as the VTK build, compiled against
-# ParaView's own VTK, with the server-manager proxies of ../plugin.xml.
+# ParaView's own VTK (libraries suffixed -pv5.11, so that they never meet the
+# VTK build's), with the server-manager proxies of ../plugin.xml.
 paraview_add_plugin(TetFlow
   REQUIRED_ON_SERVER
   VERSION "${PROJECT_VERSION}"
@@ -11,3 +12,25 @@ paraview_add_plugin(TetFlow
   MODULE_ARGS LIBRARY_NAME_SUFFIX "pv${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}"
   SERVER_MANAGER_XML "${PROJECT_SOURCE_DIR}/plugin.xml"
   XML_DOCUMENTATION OFF)
+
+# pvbatch and pvpython with ParaView's Python modules (python3-paraview,
+# which Debian 12 cannot install beside python3-vtk9, unpacked privately)
+# and the plugin on PV_PLUGIN_PATH (loaded at start-up).
+set(tetflow_pv "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}")
+set(tetflow_pv_python "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/tetflow/paraview-python")
+set(tetflow_pv_plugins "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/${tetflow_pv}/plugins/TetFlow")
+if (TETFLOW_PARAVIEW_PYTHON_ROOT)
+  install(DIRECTORY "${TETFLOW_PARAVIEW_PYTHON_ROOT}/usr/lib/python3/dist-packages/"
+    DESTINATION "${CMAKE_INSTALL_LIBDIR}/tetflow/paraview-python" USE_SOURCE_PERMISSIONS)
+  install(PROGRAMS "${TETFLOW_PARAVIEW_PYTHON_ROOT}/usr/bin/pvpython3.11"
+    DESTINATION "${CMAKE_INSTALL_LIBDIR}/tetflow" RENAME pvpython)
+endif ()
+foreach (tool IN ITEMS pvbatch pvpython)
+  if (tool STREQUAL "pvbatch")
+    set(tetflow_exec "pvbatch")
+  else ()
+    set(tetflow_exec "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/tetflow/pvpython")
+  endif ()
+  configure_file("${CMAKE_CURRENT_SOURCE_DIR}/tetflow-paraview.in" "${CMAKE_CURRENT_BINARY_DIR}/tetflow-${tool}" @ONLY)
+  install(PROGRAMS "${CMAKE_CURRENT_BINARY_DIR}/tetflow-${tool}" DESTINATION "${CMAKE_INSTALL_BINDIR}")
+endforeach ()

@@ -1,11 +1,19 @@
 # Tests run against the build tree: the wrapped modules and the pure-Python
 # package are both under ${tetflow_python_destination} there.
 set(TETFLOW_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "The shared datasets")
+# The ParaView plugin's build (./build.sh makes it in build/paraview) and
+# ParaView's Python modules (unpacked from python3-paraview).
+set(TETFLOW_PARAVIEW_PLUGIN_FILE "${CMAKE_BINARY_DIR}/paraview/lib/paraview-5.11/plugins/TetFlow/TetFlow.so"
+  CACHE FILEPATH "The TetFlow ParaView plugin for the tests")
+set(TETFLOW_PARAVIEW_PYTHON "${CMAKE_BINARY_DIR}/paraview-python/usr/lib/python3/dist-packages"
+  CACHE PATH "ParaView's Python modules for the tests")
 set(tetflow_test_env
   "PYTHONPATH=${CMAKE_BINARY_DIR}/${tetflow_python_destination}:${CMAKE_CURRENT_SOURCE_DIR}/Python"
   "LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
   "TETFLOW_DATA=${TETFLOW_DATA_DIR}"
-  "TETFLOW_BASELINE=${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline")
+  "TETFLOW_BASELINE=${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline"
+  "TETFLOW_PARAVIEW_PLUGIN=${TETFLOW_PARAVIEW_PLUGIN_FILE}"
+  "TETFLOW_PARAVIEW_PYTHON=${TETFLOW_PARAVIEW_PYTHON}")
 
 function (tetflow_python_test name script)
   add_test(NAME ${name} COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/Python/${script}" ${ARGN})
@@ -33,6 +41,7 @@ tetflow_python_test(Python.LayerOrder TestLayerOrder.py)
 tetflow_python_test(Python.CompositionNetworkPass TestCompositionNetworkPass.py)
 tetflow_python_test(Python.Meshing TestMeshing.py)
 tetflow_python_test(Python.DemoScene TestDemoScene.py)
+tetflow_python_test(Python.ParaViewPlugin TestParaViewPlugin.py)
 tetflow_python_test(Python.ExampleSurfacesAndVolume TestSurfacesAndVolumeExample.py)
 tetflow_python_test(Python.RendererInvarianceSPX TestRendererInvariance.py spx)
 tetflow_python_test(Python.RendererInvarianceOxygenPost TestRendererInvariance.py post)

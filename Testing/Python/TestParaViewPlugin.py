@@ -1,0 +1,78 @@
+"""The ParaView plugin (issue 5): Examples/ParaViewRender.py runs under
+pvbatch with the plugin TetFlow, serially and as `mpirun -np 2 pvbatch`
+(each rank a board, the layers composited across ranks in view order), on
+real data (SPX through the plugin's .off reader, Oxygen Post through
+ParaView's own legacy reader), with ParaView's colour and opacity maps; its
+image equals the VTK build's (vtkCompositionNetworkImageFilter with the
+same transfer functions and camera) within 1/255."""
+
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+import vtk
+from vtkmodules.util import numpy_support as ns
+
+import tetflow
+from tetflow.io import read_dataset
+from tetflow_testing import DATA, check
+
+vtk.vtkLogger.SetStderrVerbosity(vtk.vtkLogger.VERBOSITY_OFF)
+plugin = os.environ.get("TETFLOW_PARAVIEW_PLUGIN", "")
+pvpython = os.environ.get("TETFLOW_PARAVIEW_PYTHON", "")
+check(os.path.exists(plugin), "the plugin was built (%s)" % plugin)
+check(os.path.isdir(os.path.join(pvpython, "paraview")), "ParaView's Python modules are unpacked (%s)" % pvpython)
+example = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Examples", "ParaViewRender.py")
+env = dict(os.environ, PYTHONPATH=pvpython)
+env.pop("PV_PLUGIN_PATH", None)
+
+
+def vtk_image(path, view):
+    data = read_dataset(path)
+    data.GetPointData().SetActiveScalars(view["array"])
+    ctf = vtk.vtkColorTransferFunction()
+    for k in range(0, len(view["rgb"]), 4):
+        ctf.AddRGBPoint(*view["rgb"][k:k + 4])
+    otf = vtk.vtkPiecewiseFunction()
+    for k in range(0, len(view["opacity"]), 2):
+        otf.AddPoint(*view["opacity"][k:k + 2])
+    f = tetflow.vtkCompositionNetworkImageFilter()
+    f.SetInputData(data)
+    f.SetInputArrayToProcess(0, 0, 0, vtk.vtkDataObject.FIELD_ASSOCIATION_POINTS, view["array"])
+    f.SetColorTransferFunction(ctf)
+    f.SetScalarOpacityFunction(otf)
+    f.SetScalarOpacityUnitDistance(view["unit"])
+    f.SetSize(*view["size"])
+    f.SetCameraPosition(*view["position"])
+    f.SetCameraFocalPoint(*view["focal"])
+    f.SetCameraViewUp(*view["up"])
+    f.Update()
+    w, h = view["size"]
+    return ns.vtk_to_numpy(f.GetOutput().GetPointData().GetScalars()).reshape(h, w, 4)
+
+
+cases = [("spx", os.path.join(DATA, "spx", "spx.off"), 1, 0),
+         ("spx", os.path.join(DATA, "spx", "spx.off"), 2, 3),
+         ("post", os.path.join(DATA, "vtkdata_small", "post.vtk"), 1, 0),
+         ("post", os.path.join(DATA, "vtkdata_small", "post.vtk"), 2, 4)]
+with tempfile.TemporaryDirectory() as tmp:
+    for label, path, ranks, topology in cases:
+        out = os.path.join(tmp, "%s-%d.png" % (label, ranks))
+        cmd = ["pvbatch", "--force-offscreen-rendering", example, path, out, "--plugin", plugin,
+               "--save-raw", "--topology", str(topology), "--size", "240", "180"]
+        if ranks > 1:
+            cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + cmd
+        p = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=600)
+        check(p.returncode == 0 and os.path.exists(out) and os.path.exists(out + ".npy"),
+              "%s, %d rank(s): pvbatch ran the example (%s)" % (label, ranks, (p.stdout + p.stderr).strip()[-400:]))
+        with open(out + ".json") as f:
+            view = json.load(f)
+        theirs = np.load(out + ".npy")
+        ours = vtk_image(path, view)
+        d = float(np.abs(theirs - ours).max())
+        check(ours[..., 3].max() > 0.2, "%s: the VTK build's image is not empty" % label)
+        check(d <= 1.0 / 255, "%s, %d rank(s), topology %d: ParaView's image = the VTK build's within 1/255 (%.2e)"
+              % (label, ranks, topology, d))
