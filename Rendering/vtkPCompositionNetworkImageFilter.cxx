@@ -308,6 +308,7 @@ int vtkPCompositionNetworkImageFilter::RequestData(
   ok = this->RunNetwork(order->GetOrderVector(), w, h, layerArray->GetPointer(0), image.data(), bytes, messages);
   times[PHASE_COMPOSITE] = Now() - t2;
   times[PHASE_TOTAL] = Now() - t0;
+  this->Predict(order->GetOrderVector(), w, h);
 
   // Every rank's measurements to rank 0.
   double mineStats[7] = { times[0], times[1], times[2], times[3], bytes, static_cast<double>(messages),
@@ -628,6 +629,87 @@ bool vtkPCompositionNetworkImageFilter::RunNetwork(const std::vector<int>& order
     std::copy(layer, layer + 4 * static_cast<size_t>(width) * height, image);
   }
   return true;
+}
+
+void vtkPCompositionNetworkImageFilter::Predict(const std::vector<int>& order, int width, int height)
+{
+  vtkMultiProcessController* c = this->Controller;
+  const int rank = c->GetLocalProcessId();
+  const int P = c->GetNumberOfProcesses();
+  vtkCompositionNetworkSimulator* network = this->GetNetwork();
+  int size[2];
+  network->GetRegionSize(size);
+  const vtkIdType floats = 4 * static_cast<vtkIdType>(size[0]) * size[1];
+  std::vector<float> message(floats, 0.0f);
+  double latency = 0.0, bandwidth = 0.0;
+  const int tag = TAG_NETWORK - 1;
+  if (rank <= 1)
+  {
+    const int other = 1 - rank;
+    for (int pass = 0; pass < 2; ++pass)
+    {
+      const vtkIdType n = pass == 0 ? 2 : floats;  // 8 bytes, then a region
+      const int rounds = pass == 0 ? 50 : 10;
+      c->Barrier();
+      const double start = Now();
+      for (int k = 0; k < rounds; ++k)
+      {
+        if (rank == 0)
+        {
+          c->Send(message.data(), n, other, tag);
+          c->Receive(message.data(), n, other, tag);
+        }
+        else
+        {
+          c->Receive(message.data(), n, other, tag);
+          c->Send(message.data(), n, other, tag);
+        }
+      }
+      const double oneWay = (Now() - start) / (2.0 * rounds);
+      if (pass == 0)
+      {
+        latency = oneWay;
+      }
+      else
+      {
+        bandwidth = 4.0 * floats / std::max(1e-9, oneWay - latency);
+      }
+    }
+  }
+  else
+  {
+    c->Barrier();
+    c->Barrier();
+  }
+  if (rank != 0)
+  {
+    return;
+  }
+  // Compositing rate: one frame merged over another.
+  std::vector<float> a(4 * static_cast<size_t>(width) * height, 0.25f), b(a.size(), 0.5f);
+  const Region whole = { 0, 0, width, height };
+  const double start = Now();
+  Merge(a.data(), b.data(), whole, width, false);
+  const double rate = width * static_cast<double>(height) / std::max(1e-9, Now() - start);
+
+  const double saved[4] = { network->GetLinkLatency(), network->GetLinkBandwidth(),
+    network->GetBytesPerPixel(), network->GetCompositeRate() };
+  network->SetLinkLatency(latency);
+  network->SetLinkBandwidth(bandwidth);
+  network->SetBytesPerPixel(16.0);
+  network->SetCompositeRate(rate);
+  std::vector<float> zeros(4 * static_cast<size_t>(width) * height, 0.0f), out(zeros.size());
+  std::vector<const float*> layers(P, zeros.data());
+  network->Run(width, height, layers, order, nullptr, out.data());
+  this->PredictedNetworkTime = network->GetFrameTime();
+  this->PredictedTimeline = network->GetTimelineJSON();
+  this->MeasuredLinkLatency = latency;
+  this->MeasuredLinkBandwidth = bandwidth;
+  this->MeasuredCompositeRate = rate;
+  network->SetLinkLatency(saved[0]);
+  network->SetLinkBandwidth(saved[1]);
+  network->SetBytesPerPixel(saved[2]);
+  network->SetCompositeRate(saved[3]);
 }
 
 double vtkPCompositionNetworkImageFilter::GetRankTime(int rank, int phase)

@@ -32,6 +32,7 @@
 #include "tetflowRenderingModule.h"
 #include "vtkCompositionNetworkImageFilter.h"
 
+#include <string>
 #include <vector>
 
 class vtkMultiProcessController;
@@ -64,6 +65,22 @@ public:
   int GetRankMessages(int rank);
   /** Tetrahedra of rank r's region in the last frame (on rank 0). */
   vtkIdType GetRankTetrahedra(int rank);
+  /**
+   * The simulator's prediction for the same frame (on rank 0): the
+   * network (GetNetwork(), same topology and regions) with its link and
+   * compositing rates measured on this machine first -- a ping-pong between
+   * ranks 0 and 1 (latency from 8-byte messages, bandwidth from
+   * region-sized ones) and rank 0 compositing a frame -- and 16 bytes a
+   * pixel, every board starting at once (the measured phase starts after
+   * a barrier).  Compare with GetRankTime(r, PHASE_COMPOSITE).
+   */
+  vtkGetMacro(PredictedNetworkTime, double);
+  vtkGetMacro(MeasuredLinkLatency, double);
+  vtkGetMacro(MeasuredLinkBandwidth, double);
+  vtkGetMacro(MeasuredCompositeRate, double);
+  /** The predicted timeline (vtkCompositionNetworkSimulator::GetTimelineJSON). */
+  const char* GetPredictedTimelineJSON() { return this->PredictedTimeline.c_str(); }
+
   /** Number of processes of the last frame. */
   int GetNumberOfRanks() { return static_cast<int>(this->RankTimes.size() / 4); }
 
@@ -78,6 +95,11 @@ protected:
   std::vector<double> RankBytes;
   std::vector<double> RankMessages;
   std::vector<double> RankTets;
+  double PredictedNetworkTime = 0.0;
+  double MeasuredLinkLatency = 0.0;
+  double MeasuredLinkBandwidth = 0.0;
+  double MeasuredCompositeRate = 0.0;
+  std::string PredictedTimeline;
 
 private:
   // The schedule of the network over the controller: composites this
@@ -86,6 +108,9 @@ private:
   bool RunNetwork(const std::vector<int>& order, int width, int height, float* layer, float* image,
     double& bytes, int& messages);
   bool Agree(bool ok);
+  // The link and compositing rates of this machine, then the simulator's
+  // run of the same network with them (collective; results on rank 0).
+  void Predict(const std::vector<int>& order, int width, int height);
 
   vtkPCompositionNetworkImageFilter(const vtkPCompositionNetworkImageFilter&) = delete;
   void operator=(const vtkPCompositionNetworkImageFilter&) = delete;

@@ -118,8 +118,15 @@ def select_array(data, name):
 
 def prepare(args, progress):
     """Reads, preprocesses and sets up the image filter for args."""
+    data, pre, tets, scene = load_scene(args, progress)
+    f, prop, cam = make_filter(args, tets, scene)
+    return data, pre, tets, f, prop, cam
+
+
+def load_scene(args, progress):
+    """The input's tetrahedra (step I) and what the filter is set up from:
+    the array's association, the scalar range and the bounds."""
     import tetflow
-    from .scene import make_camera, make_property
     data = load_input(args, progress)
     assoc, name = select_array(data, args.array)
     pre = tetflow.vtkTetrahedralMeshPreprocessor()
@@ -133,8 +140,17 @@ def prepare(args, progress):
                            % (pre.GetNumberOfInputCells(), pre.GetNumberOfDegenerateTetrahedra(),
                               pre.GetNumberOfNaNTetrahedra()))
     arr = tets.GetCellData().GetScalars() if pre.GetCellScalars() else tets.GetPointData().GetScalars()
-    rng = arr.GetRange()
-    b = tets.GetBounds()
+    scene = {"association": 1 if pre.GetCellScalars() else int(assoc), "range": list(arr.GetRange()),
+             "bounds": list(tets.GetBounds())}
+    return data, pre, tets, scene
+
+
+def make_filter(args, tets, scene, cls=None):
+    """The image filter for args on tets, its property and camera (all made
+    from `scene` alone, so that every MPI rank builds the same ones)."""
+    import tetflow
+    from .scene import make_camera, make_property
+    rng, b = scene["range"], scene["bounds"]
     diag = math.sqrt((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) or 1.0
     # The demo has its own look (a tent opacity about the free stream);
     # anything given on the command line wins.
@@ -149,9 +165,9 @@ def prepare(args, progress):
     prop = make_property(rng, args.colormap, view["opacity"], unit)
     w, h = args.size
     cam = make_camera(b, w, h, view["azimuth"], view["elevation"], view["zoom"], args.parallel)
-    f = tetflow.vtkCompositionNetworkImageFilter()
+    f = (cls or tetflow.vtkCompositionNetworkImageFilter)()
     f.SetInputData(tets)
-    f.SetInputArrayToProcess(0, 0, 0, assoc if not pre.GetCellScalars() else 1, "Scalars")
+    f.SetInputArrayToProcess(0, 0, 0, scene["association"], "Scalars")
     f.SetCamera(cam)
     f.SetVolumeProperty(prop)
     f.SetSize(w, h)
@@ -161,7 +177,7 @@ def prepare(args, progress):
     f.SetPartitionCost(0 if getattr(args, "partition_cost", "area") == "cells" else 1)
     f.GetNetwork().SetTopology(TOPOLOGIES.index(getattr(args, "topology", "sequential-send")))
     f.SetNetworkTiming(1 if getattr(args, "timing", "measured") == "pixelflow" else 0)
-    return data, pre, tets, f, prop, cam
+    return f, prop, cam
 
 
 def statistics(f, pre, seconds):
@@ -302,7 +318,7 @@ def cmd_render(args):
     if args.renderers < 1 or args.renderers > 4096:
         raise TetFlowError("--renderers must be between 1 and 4096, not %d" % args.renderers)
     if args.mpi:
-        raise TetFlowError("--mpi: distributed rendering is not implemented yet")
+        return cmd_render_mpi(args)
     for out in [args.output] + [x for x in (args.report, args.layers, args.timeline) if x]:
         d = os.path.dirname(os.path.abspath(out))
         if not os.path.isdir(d):
@@ -323,6 +339,101 @@ def cmd_render(args):
     if args.timeline:
         write_timeline(args.timeline, f)
     return 0
+
+
+def cmd_render_mpi(args):
+    """`mpirun -np N tetflow render ... --mpi`: every rank one board of the
+    composition network (vtkPCompositionNetworkImageFilter).  Rank 0 reads
+    and partitions; the other ranks receive only their region's cells; rank
+    0 writes the outputs.  A failure anywhere is every rank's error."""
+    import numpy as np
+    import tetflow
+    from vtkmodules.util import numpy_support
+    from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid
+    from .scene import composite_over
+    try:
+        from mpi4py import MPI
+        from vtkmodules.vtkParallelCore import vtkMultiProcessController
+        from vtkmodules.vtkParallelMPI import vtkMPIController
+    except ImportError as error:
+        raise TetFlowError("--mpi needs MPI (python3-mpi4py and VTK's MPI support): %s" % error)
+    global _MPI_COMM
+    comm = _MPI_COMM = MPI.COMM_WORLD
+    rank, ranks = comm.Get_rank(), comm.Get_size()
+    if args.renderers not in (1, ranks):
+        raise TetFlowError("--mpi: the boards are the %d ranks; --renderers %d does not match"
+                           % (ranks, args.renderers))
+    if args.layers:
+        raise TetFlowError("--mpi: --layers is written by the in-process simulation only (use --renderers)")
+    controller = vtkMPIController()
+    controller.Initialize()
+    # A test hook: TETFLOW_FAIL_RANK=r makes rank r fail here, as a rank
+    # that cannot go on would (the tests check that every rank then exits).
+    if os.environ.get("TETFLOW_FAIL_RANK", "") == str(rank):
+        raise TetFlowError("rank %d: failing on request (TETFLOW_FAIL_RANK)" % rank)
+    vtkMultiProcessController.SetGlobalController(controller)
+    start = time.time()
+    failure, scene, tets, pre = None, None, vtkUnstructuredGrid(), None
+    if rank == 0:
+        try:
+            for out in [args.output] + [x for x in (args.report, args.timeline) if x]:
+                if not os.path.isdir(os.path.dirname(os.path.abspath(out))):
+                    raise TetFlowError("%s: the directory does not exist" % out)
+            _, pre, tets, scene = load_scene(args, Progress(sys.stderr.isatty()))
+        except TetFlowError as error:
+            failure = str(error)
+    failure, scene = comm.bcast((failure, scene), root=0)
+    if failure:
+        raise TetFlowError(failure if rank == 0 else "rank 0 failed: %s" % failure)
+    f, _, _ = make_filter(args, tets, scene, tetflow.vtkPCompositionNetworkImageFilter)
+    f.SetNumberOfRenderers(1)
+    f.SetController(controller)
+    ok = run_quietly(f)
+    if not comm.allreduce(ok, op=MPI.LAND):
+        raise TetFlowError("distributed rendering failed (see rank 0's message)" if rank else
+                           "distributed rendering failed")
+    if rank == 0:
+        w, h = args.size
+        rgba = numpy_support.vtk_to_numpy(f.GetOutput().GetPointData().GetScalars()).reshape(h, w, 4)
+        write_png(args.output, np.ascontiguousarray(composite_over(rgba, args.background)))
+        if args.report:
+            report = statistics(f, pre, time.time() - start)
+            report["mpi"] = mpi_report(f, ranks)
+            write_json(args.report, report)
+        if args.timeline:
+            write_timeline(args.timeline, f)
+    comm.Barrier()
+    return 0
+
+
+def run_quietly(algorithm):
+    """Update; False (not an exception) on an error, so that every rank can agree."""
+    try:
+        run(algorithm, "rendering")
+        return True
+    except TetFlowError as error:
+        sys.stderr.write("tetflow: rank error: %s\n" % error)
+        return False
+
+
+def mpi_report(f, ranks):
+    """Measured per-rank phases next to the simulator's prediction."""
+    phases = ("distribute_s", "render_s", "composite_s", "total_s")
+    per_rank = []
+    for r in range(ranks):
+        row = {p: f.GetRankTime(r, k) for k, p in enumerate(phases)}
+        row.update(rank=r, bytes_sent=f.GetRankBytesSent(r), messages=f.GetRankMessages(r),
+                   tetrahedra=f.GetRankTetrahedra(r))
+        per_rank.append(row)
+    measured = max(r["composite_s"] for r in per_rank)
+    predicted = f.GetPredictedNetworkTime()
+    return {"ranks": ranks, "topology": TOPOLOGIES[f.GetNetwork().GetTopology()], "per_rank": per_rank,
+            "measured_network_s": measured,
+            "simulated": {"network_s": predicted, "link_latency_s": f.GetMeasuredLinkLatency(),
+                          "link_bandwidth_bytes_per_s": f.GetMeasuredLinkBandwidth(),
+                          "composite_pixels_per_s": f.GetMeasuredCompositeRate(),
+                          "timeline": json.loads(f.GetPredictedTimelineJSON() or "{}")},
+            "measured_over_simulated": measured / predicted if predicted > 0 else None}
 
 
 def parse_background(text):
@@ -371,7 +482,8 @@ def build_parser():
     r.add_argument("--layers-half", action="store_true", help="half-float channels in the --layers file")
     r.add_argument("--report", help="JSON statistics")
     r.add_argument("--timeline", help="PNG chart of the boards' timeline on the composition network")
-    r.add_argument("--mpi", action="store_true")
+    r.add_argument("--mpi", action="store_true",
+                   help="under mpirun: every rank is one board of the network (real messages)")
     r.add_argument("--background", type=parse_background, default=[0.0, 0.0, 0.0])
     b = sub.add_parser("bench", help="time TetFlow against VTK's mappers in one process")
     b.add_argument("inputs", nargs="*",
@@ -398,6 +510,19 @@ def build_parser():
     return parser
 
 
+# The MPI communicator of a --mpi run (set once MPI is up): an error on
+# one rank aborts them all (MPI_Abort), so that none waits forever.
+_MPI_COMM = None
+
+
+def fail(message):
+    sys.stderr.write("tetflow: error: %s\n" % message.replace("\n", " "))
+    sys.stderr.flush()
+    if _MPI_COMM is not None and _MPI_COMM.Get_size() > 1:
+        _MPI_COMM.Abort(2)
+    return 2
+
+
 def main(argv=None):
     from vtkmodules.vtkCommonCore import vtkLogger, vtkObject
     # Errors reach the user as one line through our observers, not VTK's log.
@@ -419,17 +544,13 @@ def main(argv=None):
             return cmd_bench(args)
         raise TetFlowError("unknown command %s" % args.command)
     except TetFlowError as e:
-        sys.stderr.write("tetflow: error: %s\n" % str(e).replace("\n", " "))
-        return 2
+        return fail(str(e))
     except KeyboardInterrupt:
-        sys.stderr.write("tetflow: error: interrupted\n")
-        return 2
+        return fail("interrupted")
     except MemoryError:
-        sys.stderr.write("tetflow: error: out of memory\n")
-        return 2
+        return fail("out of memory")
     except Exception as e:  # never a traceback
-        sys.stderr.write("tetflow: error: internal error: %s: %s\n" % (type(e).__name__, str(e).replace("\n", " ")))
-        return 2
+        return fail("internal error: %s: %s" % (type(e).__name__, e))
 
 
 if __name__ == "__main__":
