@@ -17,6 +17,8 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
+#include <array>
+#include <vector>
 #include <cmath>
 #include <vector>
 
@@ -85,6 +87,7 @@ int vtkTetrahedralMeshPreprocessor::RequestData(
   this->NumberOfInputCells = this->NumberOfTetrahedra = 0;
   this->NumberOfReorientedTetrahedra = this->NumberOfDegenerateTetrahedra = 0;
   this->NumberOfNaNTetrahedra = this->NumberOfIgnoredCells = 0;
+  this->NumberOfNonFiniteTetrahedra = this->NumberOfDuplicateTetrahedra = 0;
   this->ScalarArrayName.clear();
   if (!input || input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
   {
@@ -132,6 +135,32 @@ int vtkTetrahedralMeshPreprocessor::RequestData(
     vtkErrorMacro("Array '" << this->ScalarArrayName << "' has " << scalars->GetNumberOfTuples()
                             << " tuples, expected " << expected << ".");
     return 0;
+  }
+
+  // Connectivity that points outside the points is garbage: refuse it
+  // before anything dereferences it.
+  if (auto* grid = vtkUnstructuredGrid::SafeDownCast(input))
+  {
+    vtkCellArray* cellArray = grid->GetCells();
+    const vtkIdType np = grid->GetNumberOfPoints();
+    if (!cellArray || !grid->GetCellTypesArray() ||
+      grid->GetCellTypesArray()->GetNumberOfTuples() != cellArray->GetNumberOfCells())
+    {
+      vtkErrorMacro("The unstructured grid's cells and cell types do not match.");
+      return 0;
+    }
+    vtkDataArray* connectivity = cellArray->GetConnectivityArray();
+    double range[2] = { 0.0, -1.0 };
+    if (connectivity->GetNumberOfTuples() > 0)
+    {
+      connectivity->GetRange(range);
+    }
+    if (range[0] < 0 || range[1] >= static_cast<double>(np))
+    {
+      vtkErrorMacro("A cell references point " << static_cast<vtkIdType>(range[0] < 0 ? range[0] : range[1])
+                                                << ", but the input has " << np << " points.");
+      return 0;
+    }
   }
 
   // Count the cells that cannot contribute volume.
@@ -207,18 +236,15 @@ int vtkTetrahedralMeshPreprocessor::RequestData(
   }
 
   const vtkIdType ncells = tets->GetNumberOfCells();
-  vtkNew<vtkCellArray> cells;
-  cells->AllocateExact(ncells, 4 * ncells);
-  vtkNew<vtkIdTypeArray> keptIds;
-  keptIds->SetName("vtkOriginalCellIds");
-  keptIds->Allocate(ncells);
-  vtkNew<vtkFloatArray> keptCellScalars;
-  keptCellScalars->SetName("Scalars");
-  if (this->CellScalars)
+  struct Kept
   {
-    keptCellScalars->Allocate(ncells);
-  }
-
+    std::array<vtkIdType, 4> V;
+    vtkIdType Id;
+    float Scalar;
+  };
+  std::vector<Kept> kept;
+  kept.reserve(static_cast<size_t>(ncells));
+  bool dropsPoints = false;  // some points may now be used by no tetrahedron
   const vtkIdType* pts = nullptr;
   vtkIdType npts = 0;
   const vtkIdType progressStep = std::max<vtkIdType>(1, ncells / 20);
@@ -226,7 +252,7 @@ int vtkTetrahedralMeshPreprocessor::RequestData(
   {
     if (c % progressStep == 0)
     {
-      this->UpdateProgress(0.5 + 0.5 * static_cast<double>(c) / static_cast<double>(ncells));
+      this->UpdateProgress(0.5 + 0.4 * static_cast<double>(c) / static_cast<double>(ncells));
     }
     if (tets->GetCellType(c) != VTK_TETRA)
     {
@@ -235,9 +261,17 @@ int vtkTetrahedralMeshPreprocessor::RequestData(
     tets->GetCellPoints(c, npts, pts);
     vtkIdType v[4] = { pts[0], pts[1], pts[2], pts[3] };
     double p[4][3];
+    bool finite = true;
     for (int k = 0; k < 4; ++k)
     {
       points->GetPoint(v[k], p[k]);
+      finite = finite && std::isfinite(p[k][0]) && std::isfinite(p[k][1]) && std::isfinite(p[k][2]);
+    }
+    if (!finite)
+    {
+      ++this->NumberOfNonFiniteTetrahedra;
+      dropsPoints = true;
+      continue;
     }
     double e[3][3];
     double longest = 0.0;
@@ -260,27 +294,29 @@ int vtkTetrahedralMeshPreprocessor::RequestData(
       e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
       e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
     longest = std::sqrt(longest);
-    if (!std::isfinite(sixV) ||
+    if (!std::isfinite(sixV) || !std::isfinite(longest) ||
       std::fabs(sixV) <= this->DegenerateTolerance * longest * longest * longest)
     {
       ++this->NumberOfDegenerateTetrahedra;
       continue;
     }
-    bool nan = false;
+    // A NaN or infinite scalar: the cell is transparent (dropped).
+    bool bad = false;
     if (this->CellScalars)
     {
-      nan = std::isnan(tetScalars->GetComponent(c, 0));
+      bad = !std::isfinite(tetScalars->GetComponent(c, 0));
     }
     else
     {
       for (int k = 0; k < 4; ++k)
       {
-        nan = nan || std::isnan(tetScalars->GetComponent(v[k], 0));
+        bad = bad || !std::isfinite(tetScalars->GetComponent(v[k], 0));
       }
     }
-    if (nan)
+    if (bad)
     {
       ++this->NumberOfNaNTetrahedra;
+      dropsPoints = true;
       continue;
     }
     if (sixV < 0.0)
@@ -288,16 +324,111 @@ int vtkTetrahedralMeshPreprocessor::RequestData(
       std::swap(v[1], v[2]);
       ++this->NumberOfReorientedTetrahedra;
     }
-    cells->InsertNextCell(4, v);
-    keptIds->InsertNextValue(tetIds->GetValue(c));
+    kept.push_back({ { v[0], v[1], v[2], v[3] }, tetIds->GetValue(c),
+      this->CellScalars ? static_cast<float>(tetScalars->GetComponent(c, 0)) : 0.0f });
+  }
+
+  // The same four points twice: one tetrahedron given twice (its volume
+  // would count double); the first is kept.
+  {
+    std::vector<std::pair<std::array<vtkIdType, 4>, size_t>> keys(kept.size());
+    for (size_t i = 0; i < kept.size(); ++i)
+    {
+      keys[i].first = kept[i].V;
+      std::sort(keys[i].first.begin(), keys[i].first.end());
+      keys[i].second = i;
+    }
+    std::sort(keys.begin(), keys.end());
+    std::vector<uint8_t> duplicate(kept.size(), 0);
+    for (size_t i = 1; i < keys.size(); ++i)
+    {
+      if (keys[i].first == keys[i - 1].first)
+      {
+        duplicate[keys[i].second] = 1;
+        ++this->NumberOfDuplicateTetrahedra;
+      }
+    }
+    if (this->NumberOfDuplicateTetrahedra > 0)
+    {
+      size_t w = 0;
+      for (size_t i = 0; i < kept.size(); ++i)
+      {
+        if (!duplicate[i])
+        {
+          kept[w++] = kept[i];
+        }
+      }
+      kept.resize(w);
+    }
+  }
+  this->UpdateProgress(0.95);
+
+  // Where points with non-finite coordinates or scalars are left unused,
+  // keep only the used points: bounds and scalar ranges are then those of
+  // what is rendered.
+  vtkSmartPointer<vtkPoints> outPoints = points;
+  vtkSmartPointer<vtkDataArray> outScalars = tetScalars;
+  if (dropsPoints)
+  {
+    std::vector<vtkIdType> map(static_cast<size_t>(points->GetNumberOfPoints()), -1);
+    vtkIdType used = 0;
+    for (Kept& t : kept)
+    {
+      for (vtkIdType& v : t.V)
+      {
+        if (map[v] < 0)
+        {
+          map[v] = used++;
+        }
+        v = map[v];
+      }
+    }
+    outPoints = vtkSmartPointer<vtkPoints>::New();
+    outPoints->SetDataType(points->GetDataType());
+    outPoints->SetNumberOfPoints(used);
+    if (!this->CellScalars)
+    {
+      outScalars.TakeReference(tetScalars->NewInstance());
+      outScalars->SetName(tetScalars->GetName());
+      outScalars->SetNumberOfComponents(1);
+      outScalars->SetNumberOfTuples(used);
+    }
+    for (vtkIdType i = 0; i < static_cast<vtkIdType>(map.size()); ++i)
+    {
+      if (map[i] >= 0)
+      {
+        outPoints->SetPoint(map[i], points->GetPoint(i));
+        if (!this->CellScalars)
+        {
+          outScalars->SetComponent(map[i], 0, tetScalars->GetComponent(i, 0));
+        }
+      }
+    }
+  }
+
+  vtkNew<vtkCellArray> cells;
+  cells->AllocateExact(static_cast<vtkIdType>(kept.size()), 4 * static_cast<vtkIdType>(kept.size()));
+  vtkNew<vtkIdTypeArray> keptIds;
+  keptIds->SetName("vtkOriginalCellIds");
+  keptIds->SetNumberOfTuples(static_cast<vtkIdType>(kept.size()));
+  vtkNew<vtkFloatArray> keptCellScalars;
+  keptCellScalars->SetName("Scalars");
+  if (this->CellScalars)
+  {
+    keptCellScalars->SetNumberOfTuples(static_cast<vtkIdType>(kept.size()));
+  }
+  for (size_t i = 0; i < kept.size(); ++i)
+  {
+    cells->InsertNextCell(4, kept[i].V.data());
+    keptIds->SetValue(static_cast<vtkIdType>(i), kept[i].Id);
     if (this->CellScalars)
     {
-      keptCellScalars->InsertNextValue(static_cast<float>(tetScalars->GetComponent(c, 0)));
+      keptCellScalars->SetValue(static_cast<vtkIdType>(i), kept[i].Scalar);
     }
   }
   this->NumberOfTetrahedra = cells->GetNumberOfCells();
 
-  output->SetPoints(points);
+  output->SetPoints(outPoints);
   output->SetCells(VTK_TETRA, cells);
   output->GetCellData()->AddArray(keptIds);
   if (this->CellScalars)
@@ -306,13 +437,15 @@ int vtkTetrahedralMeshPreprocessor::RequestData(
   }
   else
   {
-    output->GetPointData()->SetScalars(tetScalars);
+    output->GetPointData()->SetScalars(outScalars);
   }
   if (this->NumberOfTetrahedra == 0)
   {
     vtkWarningMacro("No renderable tetrahedra: " << this->NumberOfDegenerateTetrahedra
                                                  << " degenerate, " << this->NumberOfNaNTetrahedra
-                                                 << " with NaN scalars.");
+                                                 << " with NaN or infinite scalars, "
+                                                 << this->NumberOfNonFiniteTetrahedra
+                                                 << " with non-finite coordinates.");
   }
   this->UpdateProgress(1.0);
   return 1;
@@ -327,6 +460,8 @@ void vtkTetrahedralMeshPreprocessor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfReorientedTetrahedra: " << this->NumberOfReorientedTetrahedra << "\n";
   os << indent << "NumberOfDegenerateTetrahedra: " << this->NumberOfDegenerateTetrahedra << "\n";
   os << indent << "NumberOfNaNTetrahedra: " << this->NumberOfNaNTetrahedra << "\n";
+  os << indent << "NumberOfNonFiniteTetrahedra: " << this->NumberOfNonFiniteTetrahedra << "\n";
+  os << indent << "NumberOfDuplicateTetrahedra: " << this->NumberOfDuplicateTetrahedra << "\n";
   os << indent << "NumberOfIgnoredCells: " << this->NumberOfIgnoredCells << "\n";
   os << indent << "CellScalars: " << this->CellScalars << "\n";
   os << indent << "ScalarArrayName: " << this->ScalarArrayName << "\n";

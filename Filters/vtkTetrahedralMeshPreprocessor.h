@@ -13,8 +13,14 @@
  *   triangulator, which orders each face's diagonal by global point id.
  * - Negatively oriented tetrahedra are re-oriented (two vertices swapped).
  * - Degenerate tetrahedra (|6V| <= DegenerateTolerance * longest edge^3) are
- *   counted and dropped; so are tetrahedra with a NaN scalar at any vertex,
- *   which therefore render fully transparent.
+ *   counted and dropped; so are tetrahedra with a NaN or infinite scalar at
+ *   any vertex (they render fully transparent), tetrahedra with a NaN or
+ *   infinite coordinate, and second copies of a tetrahedron (the same four
+ *   points).  Where points with non-finite values are left unused, the
+ *   output keeps only the used points (so bounds and ranges are those of
+ *   what is rendered).  Cells that reference points the input does not have
+ *   are an error.  Tetrahedra that overlap (three or more sharing a face)
+ *   are kept as given: each integrates its own part of the ray.
  * - The scalar is chosen with SetInputArrayToProcess(0, ...) (point or cell
  *   data; the active point scalars when unset).  Vector arrays are reduced to
  *   their magnitude.  The result is stored as the active scalars "Scalars"
@@ -57,7 +63,9 @@ public:
   vtkGetMacro(NumberOfTetrahedra, vtkIdType);
   vtkGetMacro(NumberOfReorientedTetrahedra, vtkIdType);
   vtkGetMacro(NumberOfDegenerateTetrahedra, vtkIdType);
-  vtkGetMacro(NumberOfNaNTetrahedra, vtkIdType);
+  vtkGetMacro(NumberOfNaNTetrahedra, vtkIdType);  // NaN or infinite scalar
+  vtkGetMacro(NumberOfNonFiniteTetrahedra, vtkIdType);  // NaN or infinite coordinate
+  vtkGetMacro(NumberOfDuplicateTetrahedra, vtkIdType);
   vtkGetMacro(NumberOfIgnoredCells, vtkIdType);
   vtkGetMacro(CellScalars, bool);
   ///@}
@@ -78,6 +86,8 @@ protected:
   vtkIdType NumberOfReorientedTetrahedra = 0;
   vtkIdType NumberOfDegenerateTetrahedra = 0;
   vtkIdType NumberOfNaNTetrahedra = 0;
+  vtkIdType NumberOfNonFiniteTetrahedra = 0;
+  vtkIdType NumberOfDuplicateTetrahedra = 0;
   vtkIdType NumberOfIgnoredCells = 0;
   bool CellScalars = false;
   std::string ScalarArrayName;

@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <fstream>
 #include <cmath>
 
 vtkStandardNewMacro(vtkCompositionNetworkImageFilter);
@@ -113,6 +114,23 @@ int vtkCompositionNetworkImageFilter::RequestInformation(
 
 namespace
 {
+// Bytes of memory available now (MemAvailable of /proc/meminfo), 0 if unknown.
+double AvailableMemory()
+{
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  double kb = 0.0;
+  std::string unit;
+  while (meminfo >> key >> kb >> unit)
+  {
+    if (key == "MemAvailable:")
+    {
+      return 1024.0 * kb;
+    }
+  }
+  return 0.0;
+}
+
 // vtkRenderer::ResetCameraClippingRange for one bounding box.
 void FitClippingRange(vtkCamera* camera, const double bounds[6], vtkMatrix4x4* model)
 {
@@ -210,6 +228,18 @@ bool vtkCompositionNetworkImageFilter::CheckParameters()
   if (this->NumberOfRenderers < 1 || this->NumberOfRenderers > 4096)
   {
     vtkErrorMacro("NumberOfRenderers " << this->NumberOfRenderers << " is outside 1..4096.");
+    return false;
+  }
+  // Refuse, before allocating, what cannot fit: per pixel the output (16
+  // bytes) and per board a layer (16) and the rasterizer's ray tables (~32).
+  const double pixels = static_cast<double>(this->Size[0]) * this->Size[1];
+  const double need = pixels * (16.0 + 48.0 * this->NumberOfRenderers);
+  const double available = AvailableMemory();
+  if (available > 0.0 && need > 0.9 * available)
+  {
+    vtkErrorMacro("A " << this->Size[0] << " x " << this->Size[1] << " image on " << this->NumberOfRenderers
+                       << " board(s) needs about " << need / 1e9 << " GB; " << available / 1e9
+                       << " GB are available.");
     return false;
   }
   return true;

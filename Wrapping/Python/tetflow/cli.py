@@ -136,9 +136,10 @@ def load_scene(args, progress):
     run(pre, "preprocessing")
     tets = pre.GetOutput()
     if tets.GetNumberOfCells() == 0:
-        raise TetFlowError("nothing to render: %d cells, %d degenerate and %d with NaN scalars"
+        raise TetFlowError("nothing to render: %d cells, %d degenerate, %d with NaN or infinite scalars, "
+                           "%d with non-finite coordinates"
                            % (pre.GetNumberOfInputCells(), pre.GetNumberOfDegenerateTetrahedra(),
-                              pre.GetNumberOfNaNTetrahedra()))
+                              pre.GetNumberOfNaNTetrahedra(), pre.GetNumberOfNonFiniteTetrahedra()))
     arr = tets.GetCellData().GetScalars() if pre.GetCellScalars() else tets.GetPointData().GetScalars()
     scene = {"association": 1 if pre.GetCellScalars() else int(assoc), "range": list(arr.GetRange()),
              "bounds": list(tets.GetBounds())}
@@ -191,6 +192,8 @@ def statistics(f, pre, seconds):
         "degenerate_tetrahedra": pre.GetNumberOfDegenerateTetrahedra(),
         "reoriented_tetrahedra": pre.GetNumberOfReorientedTetrahedra(),
         "nan_tetrahedra": pre.GetNumberOfNaNTetrahedra(),
+        "non_finite_tetrahedra": pre.GetNumberOfNonFiniteTetrahedra(),
+        "duplicate_tetrahedra": pre.GetNumberOfDuplicateTetrahedra(),
         "class_counts": {"near_clipped": classes[0], "1": classes[1], "2": classes[2], "3": classes[3], "4": classes[4]},
         "class_percent": {str(c): round(100.0 * classes[c] / drawn, 2) for c in range(1, 5)},
         "triangles": f.GetNumberOfTriangles(),
