@@ -61,6 +61,21 @@ if (TETFLOW_PARAVIEW_PLUGIN)
   return()
 endif ()
 
+# Hardened builds (./build.sh test makes both): TETFLOW_SANITIZE builds
+# everything with AddressSanitizer and UndefinedBehaviorSanitizer and runs
+# the tests with their runtimes preloaded; TETFLOW_FUZZ (clang) builds the
+# libFuzzer targets of Testing/Fuzz and nothing else.
+option(TETFLOW_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(TETFLOW_FUZZ "Build the libFuzzer targets (clang) instead of the wrapping and tests" OFF)
+if (TETFLOW_SANITIZE OR TETFLOW_FUZZ)
+  set(tetflow_sanitizers "address,undefined")
+  if (TETFLOW_FUZZ)
+    set(tetflow_sanitizers "fuzzer-no-link,address,undefined")
+  endif ()
+  add_compile_options(-fsanitize=${tetflow_sanitizers} -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
+
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   FiltersCore FiltersExtraction FiltersGeneral FiltersGeometry FiltersSources ParallelCore ParallelMPI
@@ -97,6 +112,12 @@ vtk_module_build(
   RUNTIME_DESTINATION   "${CMAKE_INSTALL_BINDIR}"
   VERSION               "${PROJECT_VERSION}"
   SOVERSION             "1")
+
+if (TETFLOW_FUZZ)
+  enable_testing()
+  add_subdirectory(Testing/Fuzz)
+  return()
+endif ()
 
 vtk_module_wrap_python(
   MODULES               ${tetflow_modules}

@@ -363,11 +363,23 @@ int vtkTetrahedralMeshPreprocessor::RequestData(
   }
   this->UpdateProgress(0.95);
 
-  // Where points with non-finite coordinates or scalars are left unused,
-  // keep only the used points: bounds and scalar ranges are then those of
-  // what is rendered.
+  // Where points are left unused (by dropped or absent cells), keep only
+  // the used ones: bounds and scalar ranges are then those of what is
+  // rendered, not of a stray point far away or a NaN.
   vtkSmartPointer<vtkPoints> outPoints = points;
   vtkSmartPointer<vtkDataArray> outScalars = tetScalars;
+  if (!dropsPoints)
+  {
+    std::vector<uint8_t> used(static_cast<size_t>(points->GetNumberOfPoints()), 0);
+    for (const Kept& t : kept)
+    {
+      for (vtkIdType v : t.V)
+      {
+        used[v] = 1;
+      }
+    }
+    dropsPoints = std::find(used.begin(), used.end(), uint8_t(0)) != used.end();
+  }
   if (dropsPoints)
   {
     std::vector<vtkIdType> map(static_cast<size_t>(points->GetNumberOfPoints()), -1);

@@ -16,9 +16,8 @@
  *   counted and dropped; so are tetrahedra with a NaN or infinite scalar at
  *   any vertex (they render fully transparent), tetrahedra with a NaN or
  *   infinite coordinate, and second copies of a tetrahedron (the same four
- *   points).  Where points with non-finite values are left unused, the
- *   output keeps only the used points (so bounds and ranges are those of
- *   what is rendered).  Cells that reference points the input does not have
+ *   points).  The output keeps only the points its tetrahedra use (so
+ *   bounds and ranges are those of what is rendered).  Cells that reference points the input does not have
  *   are an error.  Tetrahedra that overlap (three or more sharing a face)
  *   are kept as given: each integrates its own part of the ray.
  * - The scalar is chosen with SetInputArrayToProcess(0, ...) (point or cell
@@ -27,8 +26,9 @@
  *   (float) of the output's point or cell data.
  *
  * Input: any vtkDataSet with 3D cells.  2D, 1D and 0D cells are ignored.
- * Output: vtkUnstructuredGrid with only VTK_TETRA cells, the original points,
- * and the cell array "vtkOriginalCellIds".  The counts are available through
+ * Output: vtkUnstructuredGrid with only VTK_TETRA cells, the points they use
+ * (all the input's where none is left out, in the input's order), and the
+ * cell array "vtkOriginalCellIds".  The counts are available through
  * the Get methods after Update().
  *
  * A dataset without 3D cells, without points, or without a usable scalar

@@ -184,11 +184,16 @@ inline void ShadeSegment(const TileContext& ctx, const TetSetup& ts, int i, int 
     return;
   }
   const double s = ts.S(i, j), ds = ts.T(i, j);
+  const double length = (tout - tin) * ctx.RayLength[pix];
+  if (!(length < std::numeric_limits<double>::infinity()) || !std::isfinite(s) || !std::isfinite(ds))
+  {
+    return;  // overflowed view arithmetic (absurd coordinates): no fragment
+  }
   if (st.Batch.Full())
   {
     st.Batch.Flush(*ctx.TF, ctx.RGBA);
   }
-  st.Batch.Add(static_cast<int32_t>(pix), s + tin * ds, s + tout * ds, (tout - tin) * ctx.RayLength[pix]);
+  st.Batch.Add(static_cast<int32_t>(pix), s + tin * ds, s + tout * ds, length);
   ++st.Fragments;
 }
 

@@ -15,6 +15,23 @@ set(tetflow_test_env
   "TETFLOW_PARAVIEW_PLUGIN=${TETFLOW_PARAVIEW_PLUGIN_FILE}"
   "TETFLOW_PARAVIEW_PYTHON=${TETFLOW_PARAVIEW_PYTHON}")
 
+# The sanitizer build: /usr/bin/python3 is not instrumented, so the
+# sanitizers' runtimes are preloaded into it; leaks are not checked (the
+# interpreter's own would drown ours), every other report fails the test.
+if (TETFLOW_SANITIZE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+    OUTPUT_VARIABLE tetflow_libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so
+    OUTPUT_VARIABLE tetflow_libubsan OUTPUT_STRIP_TRAILING_WHITESPACE)
+  get_filename_component(tetflow_libasan "${tetflow_libasan}" REALPATH)
+  get_filename_component(tetflow_libubsan "${tetflow_libubsan}" REALPATH)
+  list(APPEND tetflow_test_env
+    "LD_PRELOAD=${tetflow_libasan}:${tetflow_libubsan}"
+    "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:detect_odr_violation=0"
+    "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1"
+    "TETFLOW_SANITIZER_RUN=1")
+endif ()
+
 function (tetflow_python_test name script)
   add_test(NAME ${name} COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/Python/${script}" ${ARGN})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${tetflow_test_env}" TIMEOUT 900)

@@ -14,6 +14,7 @@ chamber), the independent reference decides.  TetFlow itself must match the
 brute force everywhere it is checked to 1e-4.
 """
 
+import os
 import sys
 
 import numpy as np
@@ -29,7 +30,14 @@ rng = arr.GetRange()
 prop = property_for(rng, diagonal(tets) / 10.0)
 brute = BruteForceReference(tets, prop)
 W = H = 512
+views = ((30.0, 20.0), (-110.0, -35.0))
+if os.environ.get("TETFLOW_SANITIZER_RUN"):
+    # Under ASan+UBSan the point is memory and undefined behaviour, not the
+    # contract (checked at 512x512 in the main run): the same code paths on
+    # one smaller view.
+    W = H = 192
+    views = views[:1]
 generator = np.random.default_rng(2026)
-for azimuth, elevation in ((30.0, 20.0), (-110.0, -35.0)):
+for azimuth, elevation in views:
     check_against_ray_caster("%s view (%g, %g)" % (name, azimuth, elevation), tets, prop,
                              view_camera(tets, azimuth, elevation), W, H, brute, generator)
