@@ -32,12 +32,14 @@ brute = BruteForceReference(tets, prop)
 W = H = 512
 views = ((30.0, 20.0), (-110.0, -35.0))
 if os.environ.get("TETFLOW_SANITIZER_RUN"):
-    # Under ASan+UBSan the point is memory and undefined behaviour, not the
-    # contract (checked at 512x512 in the main run): the same code paths on
-    # one smaller view.
+    # Under ASan+UBSan the point is memory and undefined behaviour: the same
+    # code paths on one smaller view, TetFlow still checked against the
+    # brute force; the 512x512 contract against the ray caster (whose own
+    # grazing-face errors weigh more at low resolution) is the main run's.
     W = H = 192
     views = views[:1]
 generator = np.random.default_rng(2026)
 for azimuth, elevation in views:
     check_against_ray_caster("%s view (%g, %g)" % (name, azimuth, elevation), tets, prop,
-                             view_camera(tets, azimuth, elevation), W, H, brute, generator)
+                             view_camera(tets, azimuth, elevation), W, H, brute, generator,
+                             contract=not os.environ.get("TETFLOW_SANITIZER_RUN"))

@@ -4,6 +4,7 @@ on real data,
 from an oblique perspective view and from axis-aligned parallel views
 (whose rays run exactly along the split planes of the other axes)."""
 
+import os
 import sys
 
 import numpy as np
@@ -34,11 +35,16 @@ for axis, (az, el) in enumerate(((90, 0), (0, 89.9), (0, 0))):
     cam.SetViewUp(*((0, 0, 1) if axis != 2 else (0, 1, 0)))
     cam.SetParallelScale(0.6 * diagonal(tets))
     views["parallel along %s" % "xyz"[axis]] = cam
+boards = (2, 5, 16, 36, 64)
+if os.environ.get("TETFLOW_SANITIZER_RUN"):
+    # Under ASan+UBSan: the same code paths, fewer repetitions.
+    views = dict(list(views.items())[:2])
+    boards = (2, 16)
 for label, cam in views.items():
     base, _ = render(cam, 1)
     check(base[..., 3].max() > 0.1, "%s %s: the R = 1 image is not empty" % (name, label))
     for method in (0, 1):
-        for R in (2, 5, 16, 36, 64):
+        for R in boards:
             img, f = render(cam, R, method)
             d = float(np.abs(img - base).max())
             # The contract is 1/255; the exact clipping gives rounding only.

@@ -275,7 +275,7 @@ class BruteForceReference:
         return np.array([*out, 1.0 - trans[-1] * math.exp(-depth[-1])])
 
 
-def check_against_ray_caster(name, tets, prop, cam, width, height, brute, generator, samples=150):
+def check_against_ray_caster(name, tets, prop, cam, width, height, brute, generator, samples=150, contract=True):
     """The accuracy contract for one view (see TestAccuracyVsRayCaster.py):
     TetFlow against VTK's ray caster, every pixel where they disagree by
     more than 2/255 and `samples` random covered pixels decided by the
@@ -307,8 +307,9 @@ def check_against_ray_caster(name, tets, prop, cam, width, height, brute, genera
     check(worst <= 1e-4, "%s: TetFlow = independent brute force within 1e-4 (%.2e)" % (name, worst))
     rmse, p999 = errors(ours, adjudicated)
     print("  against the adjudicated reference: RMSE %.5f, p99.9 %.5f" % (rmse, p999))
-    check(rmse <= 0.002, "%s: RMSE %.5f <= 0.002" % (name, rmse))
-    check(p999 <= 0.02, "%s: 99.9th percentile error %.5f <= 0.02" % (name, p999))
+    if contract:
+        check(rmse <= 0.002, "%s: RMSE %.5f <= 0.002" % (name, rmse))
+        check(p999 <= 0.02, "%s: 99.9th percentile error %.5f <= 0.02" % (name, p999))
     return rgba
 
 

@@ -168,6 +168,75 @@ def boards_sweep(label, tets, prop, size, frames, boards_list, cost=1):
     return {"dataset": label, "tetrahedra": n, "size": list(size), "boards_sweep": rows}
 
 
+def scaling(path, frames, kinds):
+    """The scaling chart (PNG): seconds per frame against tetrahedra (the
+    demo at several scales, 512x512), against pixels (the demo, 256..1024
+    square) and against boards (the demo, 1..36 boards, 512x512), TetFlow
+    with the VTK mappers on the same axes where they apply."""
+    import math as _math
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from .scene import make_property
+    results = {"tets": {}, "pixels": {}, "boards": []}
+    meshes = [load("demo@%g" % s) for s in (0.5, 1.0, 1.5, 2.0)]
+
+    def prop_for(tets):
+        arr = tets.GetPointData().GetScalars()
+        b = tets.GetBounds()
+        diag = _math.sqrt((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) or 1.0
+        return make_property(arr.GetRange(), None, None, diag / 10.0)
+
+    for kind in kinds:
+        rows = []
+        for label, tets in meshes:
+            r = time_mapper(kind, tets, prop_for(tets), (512, 512), frames)
+            rows.append((tets.GetNumberOfCells(), r["seconds_per_frame"]))
+            print("  scaling: %-9s %8d tets  %.3f s/frame" % (kind, rows[-1][0], rows[-1][1]))
+            sys.stdout.flush()
+        results["tets"][kind] = rows
+    label, demo = meshes[1]
+    for kind in kinds:
+        rows = []
+        for side in (256, 512, 768, 1024):
+            r = time_mapper(kind, demo, prop_for(demo), (side, side), frames)
+            rows.append((side * side, r["seconds_per_frame"]))
+            print("  scaling: %-9s %8d pixels %.3f s/frame" % (kind, side * side, rows[-1][1]))
+            sys.stdout.flush()
+        results["pixels"][kind] = rows
+    sweep = boards_sweep(label, demo, prop_for(demo), (512, 512), frames, [1, 2, 4, 8, 16, 36])
+    results["boards"] = [(r["boards"], r["seconds_per_frame"]) for r in sweep["boards_sweep"]]
+
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4))
+    for kind in kinds:
+        for ax, key in ((axes[0], "tets"), (axes[1], "pixels")):
+            xs, ys = zip(*results[key][kind])
+            ax.plot(xs, ys, marker="o", label=kind)
+    xs, ys = zip(*results["boards"])
+    axes[2].plot(xs, ys, marker="o", label="tetflow (image filter)")
+    for ax, title, xlabel in ((axes[0], "512x512, the demo at scales 0.5-2", "tetrahedra"),
+                              (axes[1], "the demo (%d tets)" % demo.GetNumberOfCells(), "pixels"),
+                              (axes[2], "the demo, 512x512", "renderer boards")):
+        ax.set_title(title, fontsize="medium")
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel("seconds per frame")
+        ax.set_yscale("log")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize="small")
+    fig.tight_layout()
+    from .cli import atomic_output
+    tmp = atomic_output(path)
+    try:
+        fig.savefig(tmp, format="png", dpi=90)
+        os.replace(tmp, path)
+    finally:
+        plt.close(fig)
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+    print("wrote %s" % path)
+    return results
+
+
 def sorts_bench(label, tets, frames):
     """The circumscribing-sphere sort against the exact topological sort on
     the Delaunay tetrahedralization (CGAL) of the mesh's points, where both
@@ -233,6 +302,12 @@ def cmd_bench(args):
         if k not in MAPPERS:
             raise TetFlowError("unknown mapper '%s' (choose from %s)" % (k, ", ".join(MAPPERS)))
     results = []
+    if args.scaling:
+        results = scaling(args.scaling, args.frames, kinds)
+        if args.json:
+            from .cli import write_json
+            write_json(args.json, {"scaling": results})
+        return 0
     if args.sorts:
         for name in (args.inputs or ["demo", "demo@2"]):
             label, tets = load(name)

@@ -497,6 +497,8 @@ def build_parser():
     b.add_argument("--json", help="write the results as JSON")
     b.add_argument("--boards", help="instead, sweep the number of renderer boards, e.g. 1,2,4,8,16,36,64")
     b.add_argument("--partition-cost", choices=["cells", "area"], default="area")
+    b.add_argument("--scaling", metavar="OUT.png",
+                   help="instead, the scaling chart: time against tets, pixels and boards, with --mappers")
     b.add_argument("--sorts", action="store_true",
                    help="instead, the circumsphere sort against the topological sort on the Delaunay "
                         "tetrahedralization of each input's points (default inputs: demo demo@2)")
