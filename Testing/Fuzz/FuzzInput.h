@@ -4,10 +4,14 @@
 #ifndef FuzzInput_h
 #define FuzzInput_h
 
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
 #include "vtkObject.h"
+#include "vtkUnstructuredGrid.h"
 
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <unistd.h>
 
@@ -35,6 +39,20 @@ inline std::string WriteFile(const uint8_t* data, size_t size, const std::string
     std::fclose(f);
   }
   return path;
+}
+
+/** A mesh a reader accepted must not point outside its points. */
+inline void CheckConnectivity(vtkUnstructuredGrid* out)
+{
+  if (out && out->GetNumberOfCells() > 0)
+  {
+    double range[2];
+    out->GetCells()->GetConnectivityArray()->GetRange(range);
+    if (range[0] < 0 || range[1] >= out->GetNumberOfPoints())
+    {
+      std::abort();  // accepted a file with connectivity out of range
+    }
+  }
 }
 }
 

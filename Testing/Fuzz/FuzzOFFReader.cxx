@@ -15,15 +15,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   vtkNew<vtkOFFTetrahedraReader> reader;
   reader->SetFileName(path.c_str());
   reader->Update();
-  vtkUnstructuredGrid* out = reader->GetOutput();
-  if (out && out->GetNumberOfCells() > 0)
-  {
-    double range[2];
-    out->GetCells()->GetConnectivityArray()->GetRange(range);
-    if (range[0] < 0 || range[1] >= out->GetNumberOfPoints())
-    {
-      std::abort();  // accepted a file with connectivity out of range
-    }
-  }
+  fuzz::CheckConnectivity(reader->GetOutput());
   return 0;
 }

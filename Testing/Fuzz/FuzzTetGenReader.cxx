@@ -21,15 +21,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   vtkNew<vtkTetGenMeshReader> reader;
   reader->SetFileName(node.c_str());
   reader->Update();
-  vtkUnstructuredGrid* out = reader->GetOutput();
-  if (out && out->GetNumberOfCells() > 0)
-  {
-    double range[2];
-    out->GetCells()->GetConnectivityArray()->GetRange(range);
-    if (range[0] < 0 || range[1] >= out->GetNumberOfPoints())
-    {
-      std::abort();
-    }
-  }
+  fuzz::CheckConnectivity(reader->GetOutput());
   return 0;
 }

@@ -54,6 +54,14 @@ def image(grid, cam=None, prop=None, size=(W, H), **kw):
     return tetflow_image(tets, prop, cam, size[0], size[1], **kw)
 
 
+def brute_force_error(grid, prop, cam, img, pixels):
+    """Largest |TetFlow - independent brute force| over the given (j, i) pixels."""
+    brute = BruteForceReference(tetrahedralize(grid, "s"), prop)
+    brute.set_view(cam, W, H)
+    ray = pixel_rays(cam, W, H)
+    return max(float(np.abs(brute.pixel(*ray(i, j), i=i, j=j) - img[j, i]).max()) for j, i in pixels)
+
+
 # A small clean mesh: SPX's tetrahedra with a scalar scaled to [0, 1].
 spx, _ = dataset("spx")
 spx_tets = tetrahedralize(spx, "Scalar")
@@ -97,12 +105,8 @@ over = grid_of(tri, cells, [0.2, 0.5, 0.9, 0.4, 0.6, 0.8])
 cam = view_camera(over, 20, 35)
 prop = property_for((0.0, 1.0), 0.3)
 img, f = image(over, cam, prop)
-tets = tetrahedralize(over, "s")
-brute = BruteForceReference(tets, prop)
-brute.set_view(cam, W, H)
-ray = pixel_rays(cam, W, H)
 covered = np.argwhere(img[..., 3] > 0.02)
-worst = max(float(np.abs(brute.pixel(*ray(i, j), i=i, j=j) - img[j, i]).max()) for j, i in covered[::7])
+worst = brute_force_error(over, prop, cam, img, covered[::7])
 check(np.isfinite(img).all() and worst < 1e-3, "overlapping: finite, each tetrahedron integrated (brute force %.1e)" % worst)
 
 # NaN and infinite coordinates: those tetrahedra are dropped and counted,
@@ -145,13 +149,8 @@ two = grid_of(np.vstack([P, P + [1.5, 0.0, 0.2]]), np.vstack([C, C + len(P)]), n
 cam = view_camera(two, 25, 15)
 prop = property_for((0.0, 1.0), 0.5)
 img, f = image(two, cam, prop)
-tets = tetrahedralize(two, "s")
-brute = BruteForceReference(tets, prop)
-brute.set_view(cam, W, H)
-ray = pixel_rays(cam, W, H)
 covered = np.argwhere(img[..., 3] > 0.02)
-pick = covered[np.random.default_rng(8).choice(len(covered), 40, replace=False)]
-worst = max(float(np.abs(brute.pixel(*ray(i, j), i=i, j=j) - img[j, i]).max()) for j, i in pick)
+worst = brute_force_error(two, prop, cam, img, covered[np.random.default_rng(8).choice(len(covered), 40, replace=False)])
 check(worst < 1e-4, "disconnected pieces: = brute force (%.1e, sort %s)" % (worst, f.GetSortName()))
 
 # Far from the origin: the mesh and the camera moved by 1e6.

@@ -223,16 +223,8 @@ def scaling(path, frames, kinds):
         ax.set_yscale("log")
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize="small")
-    fig.tight_layout()
-    from .cli import atomic_output
-    tmp = atomic_output(path)
-    try:
-        fig.savefig(tmp, format="png", dpi=90)
-        os.replace(tmp, path)
-    finally:
-        plt.close(fig)
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+    from .cli import save_figure
+    save_figure(fig, path)
     print("wrote %s" % path)
     return results
 

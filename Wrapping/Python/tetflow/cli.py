@@ -291,6 +291,12 @@ def write_timeline(path, f):
                                                               timeline["frame_s"] * 1e3, timeline["messages"]))
     ax.legend(handles=[matplotlib.patches.Patch(color=c, label=k) for k, c in colours.items()],
               loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize="small")
+    save_figure(fig, path)
+
+
+def save_figure(fig, path):
+    """A matplotlib figure to PNG, atomically (temporary name, then renamed)."""
+    import matplotlib.pyplot as plt
     fig.tight_layout()
     tmp = atomic_output(path)
     try:
