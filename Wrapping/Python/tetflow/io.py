@@ -154,4 +154,8 @@ def atomic_output(path):
         raise TetFlowError("%s: the directory does not exist" % path)
     fd, tmp = tempfile.mkstemp(prefix=".tetflow-", suffix=os.path.splitext(path)[1], dir=directory)
     os.close(fd)
+    # mkstemp makes the file private; an output gets the usual permissions.
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(tmp, 0o666 & ~umask)
     return tmp
