@@ -221,6 +221,8 @@ def scaling(path, frames, kinds):
         ax.set_xlabel(xlabel)
         ax.set_ylabel("seconds per frame")
         ax.set_yscale("log")
+        if xlabel != "renderer boards":
+            ax.set_xscale("log")
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize="small")
     from .cli import save_figure
