@@ -4,7 +4,9 @@ pvbatch with the plugin TetFlow, serially and as `mpirun -np 2 pvbatch`
 real data (SPX through the plugin's .off reader, Oxygen Post through
 ParaView's own legacy reader), with ParaView's colour and opacity maps; its
 image equals the VTK build's (vtkCompositionNetworkImageFilter with the
-same transfer functions and camera) within 1/255."""
+same transfer functions and camera) within 1/255.  The other proxies
+(TetGen, CGAL, partition, TetGen reader) run in pvbatch too
+(ParaViewProxies.py)."""
 
 import json
 import os
@@ -59,6 +61,13 @@ cases = [("spx", os.path.join(DATA, "spx", "spx.off"), 1, 0),
          ("post", os.path.join(DATA, "vtkdata_small", "post.vtk"), 1, 0),
          ("post", os.path.join(DATA, "vtkdata_small", "post.vtk"), 2, 4)]
 with tempfile.TemporaryDirectory() as tmp:
+    # The meshing filters, the partition and the TetGen reader, in ParaView.
+    proxies = os.path.join(os.path.dirname(os.path.abspath(__file__)), "ParaViewProxies.py")
+    p = subprocess.run(["pvbatch", "--force-offscreen-rendering", proxies, plugin, tmp], env=env,
+                       capture_output=True, text=True, timeout=600)
+    print(p.stdout.strip())
+    check(p.returncode == 0, "the plugin's meshing, partition and reader proxies work in pvbatch (%s)"
+          % p.stderr.strip()[-300:])
     for label, path, ranks, topology in cases:
         out = os.path.join(tmp, "%s-%d.png" % (label, ranks))
         cmd = ["pvbatch", "--force-offscreen-rendering", example, path, out, "--plugin", plugin,
