@@ -2,6 +2,7 @@
 
     tetflow-pvpython Examples/ParaViewRender.py ../shared/data/spx/spx.off out.png
     mpirun -np 2 tetflow-pvbatch Examples/ParaViewRender.py ../shared/data/vtkdata_small/post.vtk out.png
+    pvbatch Examples/ParaViewRender.py IN OUT.png --plugin .../TetFlow.so   (PYTHONPATH: ParaView's modules)
 
 Reads the file (.off with the plugin's reader, anything else with ParaView's
 own readers), colours it with ParaView's colour and opacity maps of its first

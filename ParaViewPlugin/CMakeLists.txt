@@ -13,24 +13,19 @@ paraview_add_plugin(TetFlow
   SERVER_MANAGER_XML "${PROJECT_SOURCE_DIR}/plugin.xml"
   XML_DOCUMENTATION OFF)
 
-# pvbatch and pvpython with ParaView's Python modules (python3-paraview,
-# which Debian 12 cannot install beside python3-vtk9, unpacked privately)
-# and the plugin on PV_PLUGIN_PATH (loaded at start-up).
+# pvbatch with ParaView's Python modules (python3-paraview, which Debian 12
+# cannot install beside python3-vtk9, unpacked privately) and the plugin on
+# PV_PLUGIN_PATH (loaded at start-up).  tetflow-pvpython runs scripts the
+# same way: Debian's pvpython, unpacked beside python3-vtk9, finds VTK 9.1's
+# vtkmodules before ParaView's and crashes; pvbatch does not.
 set(tetflow_pv "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}")
 set(tetflow_pv_python "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/tetflow/paraview-python")
 set(tetflow_pv_plugins "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/${tetflow_pv}/plugins/TetFlow")
 if (TETFLOW_PARAVIEW_PYTHON_ROOT)
   install(DIRECTORY "${TETFLOW_PARAVIEW_PYTHON_ROOT}/usr/lib/python3/dist-packages/"
     DESTINATION "${CMAKE_INSTALL_LIBDIR}/tetflow/paraview-python" USE_SOURCE_PERMISSIONS)
-  install(PROGRAMS "${TETFLOW_PARAVIEW_PYTHON_ROOT}/usr/bin/pvpython3.11"
-    DESTINATION "${CMAKE_INSTALL_LIBDIR}/tetflow" RENAME pvpython)
 endif ()
 foreach (tool IN ITEMS pvbatch pvpython)
-  if (tool STREQUAL "pvbatch")
-    set(tetflow_exec "pvbatch")
-  else ()
-    set(tetflow_exec "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/tetflow/pvpython")
-  endif ()
   configure_file("${CMAKE_CURRENT_SOURCE_DIR}/tetflow-paraview.in" "${CMAKE_CURRENT_BINARY_DIR}/tetflow-${tool}" @ONLY)
   install(PROGRAMS "${CMAKE_CURRENT_BINARY_DIR}/tetflow-${tool}" DESTINATION "${CMAKE_INSTALL_BINDIR}")
 endforeach ()

@@ -68,6 +68,13 @@ with tempfile.TemporaryDirectory() as tmp:
     print(p.stdout.strip())
     check(p.returncode == 0, "the plugin's meshing, partition and reader proxies work in pvbatch (%s)"
           % p.stderr.strip()[-300:])
+    # The installed wrapper (the set-up installs before it tests): the plugin
+    # comes from PV_PLUGIN_PATH, no --plugin.
+    out = os.path.join(tmp, "wrapper.png")
+    p = subprocess.run(["tetflow-pvpython", example, os.path.join(DATA, "spx", "spx.off"), out, "--size", "64", "48"],
+                       env=dict(os.environ), capture_output=True, text=True, timeout=600)
+    check(p.returncode == 0 and os.path.exists(out), "tetflow-pvpython runs the example with the installed plugin (%s)"
+          % (p.stdout + p.stderr).strip()[-300:])
     for label, path, ranks, topology in cases:
         out = os.path.join(tmp, "%s-%d.png" % (label, ranks))
         cmd = ["pvbatch", "--force-offscreen-rendering", example, path, out, "--plugin", plugin,
