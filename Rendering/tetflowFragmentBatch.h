@@ -4,9 +4,9 @@
 // pixel, the scalar at the ray's entry and exit, and the segment's length.
 // A segment's own colour and opacity do not depend on what lies in front of
 // or behind it, so a batch integrates all its fragments independently --
-// four at a time in AVX2 where the segment lies within one linear piece of
-// the transfer function and is at most moderately deep (optical depth <= 2,
-// nearly all fragments), one at a time in the scalar code otherwise -- and
+// four at a time in AVX2 (first every fragment within one linear piece of
+// the transfer function, then the rest walked piece by piece), one at a
+// time in the scalar code for pieces deeper than 2 or without AVX2 -- and
 // only then composites them into the image, in the order they came (that
 // is the visibility order at every pixel).  The vector and scalar paths
 // compute the same formulas (tetflowRaySegmentIntegral.h).
