@@ -461,14 +461,10 @@ bool vtkPCompositionNetworkImageFilter::RunNetwork(const std::vector<int>& order
       break;
     case vtkCompositionNetworkSimulator::BINARY_SWAP:
     {
-      int P2 = 1;
-      while (2 * P2 <= P)
-      {
-        P2 *= 2;
-      }
       // Fold the first P - P2 pairs of neighbours (in view order).
-      const int folds = P - P2;
-      std::vector<int> boards;
+      int folds = 0;
+      const std::vector<int> boards = vtkCompositionNetworkSimulator::BinarySwapBoards(order, folds);
+      const int P2 = static_cast<int>(boards.size());
       for (int i = 0; i < folds; ++i)
       {
         if (me == 2 * i)
@@ -485,11 +481,6 @@ bool vtkPCompositionNetworkImageFilter::RunNetwork(const std::vector<int>& order
             send(order[2 * i], g);
           }
         }
-        boards.push_back(order[2 * i]);
-      }
-      for (int p = 2 * folds; p < P; ++p)
-      {
-        boards.push_back(order[p]);
       }
       const int q = static_cast<int>(std::find(boards.begin(), boards.end(), rank) - boards.begin());
       std::vector<std::vector<int>> share(P2);
@@ -502,15 +493,8 @@ bool vtkPCompositionNetworkImageFilter::RunNetwork(const std::vector<int>& order
       }
       for (int bit = 1; bit < P2; bit *= 2)
       {
-        std::vector<std::vector<int>> next(P2);
-        for (int k = 0; k < P2; ++k)
-        {
-          const int partner = k ^ bit;
-          const size_t half = share[k].size() / 2;
-          const bool lower = k < partner;
-          next[k].assign(lower ? share[k].begin() : share[k].begin() + half,
-            lower ? share[k].begin() + half : share[k].end());
-        }
+        std::vector<std::vector<int>> next;
+        vtkCompositionNetworkSimulator::BinarySwapStep(share, bit, next);
         if (q < P2)
         {
           const int partner = q ^ bit;

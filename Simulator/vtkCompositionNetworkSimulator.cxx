@@ -50,6 +50,43 @@ void Copy(float* dst, const float* src, const Region& r, int width)
 }
 }
 
+std::vector<int> vtkCompositionNetworkSimulator::BinarySwapBoards(const std::vector<int>& order, int& folds)
+{
+  const int R = static_cast<int>(order.size());
+  int P = 1;
+  while (2 * P <= R)
+  {
+    P *= 2;
+  }
+  folds = R - P;
+  std::vector<int> boards;
+  for (int i = 0; i < folds; ++i)
+  {
+    boards.push_back(order[2 * i]);
+  }
+  for (int p = 2 * folds; p < R; ++p)
+  {
+    boards.push_back(order[p]);
+  }
+  return boards;
+}
+
+void vtkCompositionNetworkSimulator::BinarySwapStep(
+  const std::vector<std::vector<int>>& share, int bit, std::vector<std::vector<int>>& next)
+{
+  const int P = static_cast<int>(share.size());
+  next.assign(P, std::vector<int>());
+  for (int q = 0; q < P; ++q)
+  {
+    const int partner = q ^ bit;
+    const size_t half = share[q].size() / 2;
+    // The lower of the two keeps the first half.
+    const bool lower = q < partner;
+    next[q].assign(lower ? share[q].begin() : share[q].begin() + half,
+      lower ? share[q].begin() + half : share[q].end());
+  }
+}
+
 bool vtkCompositionNetworkSimulator::Run(int width, int height, const std::vector<const float*>& layers,
   const std::vector<int>& order, const double* renderTimes, float* out)
 {
@@ -194,25 +231,16 @@ bool vtkCompositionNetworkSimulator::Run(int width, int height, const std::vecto
     }
     case BINARY_SWAP:
     {
-      int P = 1;
-      while (2 * P <= R)
-      {
-        P *= 2;
-      }
       // Fold the first R - P pairs of neighbours so that P boards remain in order.
-      std::vector<int> boards;
-      const int folds = R - P;
+      int folds = 0;
+      const std::vector<int> boards = BinarySwapBoards(order, folds);
+      const int P = static_cast<int>(boards.size());
       for (int i = 0; i < folds; ++i)
       {
         for (int g = 0; g < G; ++g)
         {
           merge(order[2 * i], order[2 * i + 1], true, g);
         }
-        boards.push_back(order[2 * i]);
-      }
-      for (int p = 2 * folds; p < R; ++p)
-      {
-        boards.push_back(order[p]);
       }
       std::vector<std::vector<int>> share(P);
       for (int q = 0; q < P; ++q)
@@ -224,16 +252,8 @@ bool vtkCompositionNetworkSimulator::Run(int width, int height, const std::vecto
       }
       for (int bit = 1; bit < P; bit *= 2)
       {
-        std::vector<std::vector<int>> next(P);
-        for (int q = 0; q < P; ++q)
-        {
-          const int partner = q ^ bit;
-          const size_t half = share[q].size() / 2;
-          // The lower of the two keeps the first half.
-          const bool lower = q < partner;
-          next[q].assign(lower ? share[q].begin() : share[q].begin() + half,
-            lower ? share[q].begin() + half : share[q].end());
-        }
+        std::vector<std::vector<int>> next;
+        BinarySwapStep(share, bit, next);
         for (int q = 0; q < P; ++q)
         {
           const int partner = q ^ bit;

@@ -59,6 +59,21 @@ public:
   static const char* GetTopologyName(int topology);
 
   ///@{
+  /**
+   * Binary swap's schedule, shared with the real network
+   * (vtkPCompositionNetworkImageFilter): the boards that take part after
+   * folding the first R - P pairs of neighbours in the front-to-back order
+   * (P the largest power of two <= R; pair i is order[2i] in front of
+   * order[2i + 1]), and one exchange step: for step `bit`, board k keeps
+   * the half of its regions `next[k]` (the lower of k and k ^ bit the
+   * first half).
+   */
+  static std::vector<int> BinarySwapBoards(const std::vector<int>& order, int& folds);
+  static void BinarySwapStep(const std::vector<std::vector<int>>& share, int bit,
+    std::vector<std::vector<int>>& next);
+  ///@}
+
+  ///@{
   /** Screen region (unit of transfer), pixels.  Default 64 x 128. */
   vtkSetVector2Macro(RegionSize, int);
   vtkGetVector2Macro(RegionSize, int);
