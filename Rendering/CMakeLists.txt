@@ -13,6 +13,7 @@ set(private_sources
   tetflowFragmentBatch.cxx
   tetflowPreparedMesh.cxx
   tetflowProjectedTetrahedraRasterizer.cxx
+  tetflowScanConversion.cxx
   tetflowTransferFunction.cxx
   tetflowVolumeRenderEngine.cxx)
 set(private_headers
@@ -21,6 +22,7 @@ set(private_headers
   tetflowProjectedTetrahedraRasterizer.h
   tetflowRadixSort.h
   tetflowRaySegmentIntegral.h
+  tetflowScanConversion.h
   tetflowTransferFunction.h
   tetflowVolumeRenderEngine.h)
 
@@ -34,3 +36,7 @@ vtk_module_add_module(TetFlow::Rendering
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   vtk_module_compile_options(TetFlow::Rendering PRIVATE -fno-math-errno -fno-semantic-interposition)
 endif ()
+
+# The scan conversion's scalar and AVX2 kernels find the same fragments
+# only if neither fuses a multiply and an add.
+set_source_files_properties(tetflowScanConversion.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

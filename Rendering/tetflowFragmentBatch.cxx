@@ -270,8 +270,8 @@ TETFLOW_AVX2 void IntegrateAVX2(const TransferFunction& tf, FragmentBatch& b)
   for (int k = 0; k < n4; k += 4)
   {
     __m256d settledFront, settledBack;
-    const __m128i inf = Interval4(tf, _mm256_loadu_pd(b.Front + k), settledFront);
-    const __m128i inb = Interval4(tf, _mm256_loadu_pd(b.Back + k), settledBack);
+    const __m128i inf = Interval4(tf, _mm256_cvtps_pd(_mm_loadu_ps(b.Front + k)), settledFront);
+    const __m128i inb = Interval4(tf, _mm256_cvtps_pd(_mm_loadu_ps(b.Back + k)), settledBack);
     const __m256d same = _mm256_castsi256_pd(_mm256_cvtepi32_epi64(_mm_cmpeq_epi32(inf, inb)));
     _mm_store_si128(reinterpret_cast<__m128i*>(index + k), inf);
     _mm256_store_pd(simple + k, _mm256_and_pd(same, _mm256_and_pd(settledFront, settledBack)));
@@ -282,8 +282,8 @@ TETFLOW_AVX2 void IntegrateAVX2(const TransferFunction& tf, FragmentBatch& b)
   {
     __m256d out[4];
     const int rest = IntegrateSinglePiece4(tf, _mm_load_si128(reinterpret_cast<const __m128i*>(index + k)),
-      _mm256_load_pd(simple + k), _mm256_loadu_pd(b.Front + k), _mm256_loadu_pd(b.Back + k),
-      _mm256_loadu_pd(b.Length + k), out);
+      _mm256_load_pd(simple + k), _mm256_cvtps_pd(_mm_loadu_ps(b.Front + k)), _mm256_cvtps_pd(_mm_loadu_ps(b.Back + k)),
+      _mm256_cvtps_pd(_mm_loadu_ps(b.Length + k)), out);
     for (int c = 0; c < 4; ++c)
     {
       _mm256_storeu_pd(b.Color[c] + k, out[c]);

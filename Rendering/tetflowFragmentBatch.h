@@ -23,15 +23,17 @@ struct TransferFunction;
 struct FragmentBatch
 {
   static constexpr int Capacity = 512;
+  // Room past Capacity for a whole vector of 8 lanes written at Count.
+  static constexpr int Slack = 8;
   int Count = 0;
-  int32_t Pixel[Capacity];
-  double Front[Capacity];   // scalar where the ray enters the segment
-  double Back[Capacity];    // and where it leaves
-  double Length[Capacity];  // model-space length
+  int32_t Pixel[Capacity + Slack];
+  float Front[Capacity + Slack];   // scalar where the ray enters the segment
+  float Back[Capacity + Slack];    // and where it leaves
+  float Length[Capacity + Slack];  // model-space length
   double Color[4][Capacity];  // the integral: premultiplied r, g, b and opacity
 
   bool Full() const { return this->Count == Capacity; }
-  void Add(int32_t pixel, double front, double back, double length)
+  void Add(int32_t pixel, float front, float back, float length)
   {
     this->Pixel[this->Count] = pixel;
     this->Front[this->Count] = front;

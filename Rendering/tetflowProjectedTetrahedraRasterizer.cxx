@@ -1,6 +1,7 @@
 #include "tetflowProjectedTetrahedraRasterizer.h"
 #include "tetflowFragmentBatch.h"
 #include "tetflowPreparedMesh.h"
+#include "tetflowScanConversion.h"
 
 #include "vtkCamera.h"
 #include "vtkMatrix4x4.h"
@@ -144,208 +145,28 @@ struct ThreadStats
 struct TileContext
 {
   const PreparedMesh* Mesh;
-  const TransferFunction* TF;
   const RayFrame* Frame;
   const double* Screen;
-  const int32_t* TileRange;
+  const int32_t* PixelBox;
   const uint8_t* Clipped;
   const int32_t* TileStart;
   const int32_t* TileItems;
-  const float* RayLength;  // per pixel |d(i, j)|
-  const float* MinT;       // per pixel, or null (then 0)
-  const float* MaxT;       // per pixel, or null (then 1)
-  float* RGBA;
+  ScanTarget Target;
   int Width, Height, TileSize, TilesX;
 };
 
-// Queues the segment [tin, tout] of the pixel's ray, to be integrated and
-// composited under the pixel (in this order) when the batch is flushed.
-inline void ShadeSegment(const TileContext& ctx, const TetSetup& ts, int i, int j, double tin,
-  double tout, ThreadStats& st)
+// Shirley-Tuchman classification (steps III-IV) of the projections q of the
+// four vertices: 1, 3 or 4 when one vertex (the thick vertex) projects
+// inside or onto the triangle of the other three (3, 2 or 1 non-degenerate
+// triangles fan from it), 2 when the silhouette is a quadrilateral whose
+// diagonals cross at the thick vertex (4 triangles), 0 when the projection
+// has no area.  The scan conversion itself needs no triangles
+// (tetflowScanConversion.h): it covers the same pixels, the union of the
+// triangles, and integrates what their thick-vertex interpolation
+// approximates; the classes and triangle counts are the frame's statistics
+// and the performance model's input.
+int ProjectionClass(const Vec2 q[4])
 {
-  const size_t pix = static_cast<size_t>(j) * ctx.Width + i;
-  const double tmin = ctx.MinT ? ctx.MinT[pix] : 0.0;
-  if (tin < tmin)
-  {
-    tin = tmin;
-  }
-  const double tmax = ctx.MaxT ? ctx.MaxT[pix] : 1.0;
-  if (tout > tmax)
-  {
-    tout = tmax;
-  }
-  if (!(tout > tin))
-  {
-    return;
-  }
-  float* out = ctx.RGBA + 4 * pix;
-  if (out[3] >= 0.9999999f)
-  {
-    return;
-  }
-  const double s = ts.S(i, j), ds = ts.T(i, j);
-  const double length = (tout - tin) * ctx.RayLength[pix];
-  if (!(length < std::numeric_limits<double>::infinity()) || !std::isfinite(s) || !std::isfinite(ds))
-  {
-    return;  // overflowed view arithmetic (absurd coordinates): no fragment
-  }
-  if (st.Batch.Full())
-  {
-    st.Batch.Flush(*ctx.TF, ctx.RGBA);
-  }
-  st.Batch.Add(static_cast<int32_t>(pix), s + tin * ds, s + tout * ds, length);
-  ++st.Fragments;
-}
-
-// Edge of a triangle as A x + B y + C >= 0 (inside), from a canonical
-// endpoint order: the two triangles that share an edge compute the same
-// coefficients up to an exact negation, hence the same crossing x = v of
-// every pixel row, and the tie rule (a pixel exactly on the edge goes to
-// the side the edge's direction picks) gives it to exactly one of them.
-struct Edge
-{
-  double A, B, C, InvA;
-  bool IncludeZero;
-  void Set(const Vec2& p, const Vec2& q)
-  {
-    const bool swap = (q.X < p.X) || (q.X == p.X && q.Y < p.Y);
-    const Vec2& a = swap ? q : p;
-    const Vec2& b = swap ? p : q;
-    A = -(b.Y - a.Y);
-    B = (b.X - a.X);
-    C = -(A * a.X + B * a.Y);
-    InvA = A != 0.0 ? 1.0 / A : 0.0;
-    if (swap)
-    {
-      A = -A;
-      B = -B;
-      C = -C;
-      InvA = -InvA;
-    }
-    const double dx = q.X - p.X, dy = q.Y - p.Y;
-    IncludeZero = dy > 0.0 || (dy == 0.0 && dx < 0.0);
-  }
-};
-
-// Scan-converts triangle (a, b, c) within the rectangle, for the two faces
-// f1, f2 that bound the tetrahedron over it.
-void RasterTriangle(const TileContext& ctx, const TetSetup& ts, Vec2 a, Vec2 b, Vec2 c, int f1,
-  int f2, int x0, int y0, int x1, int y1, ThreadStats& st)
-{
-  double area = Orient(a, b, c);
-  if (area == 0.0)
-  {
-    return;
-  }
-  if (area < 0.0)
-  {
-    std::swap(b, c);
-  }
-  const int ix0 = std::max(x0, static_cast<int>(std::ceil(std::min({ a.X, b.X, c.X }))));
-  const int ix1 = std::min(x1, static_cast<int>(std::floor(std::max({ a.X, b.X, c.X }))));
-  const int iy0 = std::max(y0, static_cast<int>(std::ceil(std::min({ a.Y, b.Y, c.Y }))));
-  const int iy1 = std::min(y1, static_cast<int>(std::floor(std::max({ a.Y, b.Y, c.Y }))));
-  if (ix0 > ix1 || iy0 > iy1)
-  {
-    return;
-  }
-  Edge e[3];
-  e[0].Set(a, b);
-  e[1].Set(b, c);
-  e[2].Set(c, a);
-  const Affine& n1 = ts.Num[f1];
-  const Affine& d1 = ts.Den[f1];
-  const Affine& n2 = ts.Num[f2];
-  const Affine& d2 = ts.Den[f2];
-  for (int j = iy0; j <= iy1; ++j)
-  {
-    double lo = ix0, hi = ix1;
-    bool empty = false;
-    for (const Edge& edge : e)
-    {
-      const double r = -(edge.B * j + edge.C);  // inside: A x >= r
-      if (edge.A > 0.0)
-      {
-        const double v = r * edge.InvA;  // x >= v
-        lo = std::max(lo, edge.IncludeZero ? std::ceil(v) : std::floor(v) + 1.0);
-      }
-      else if (edge.A < 0.0)
-      {
-        const double v = r * edge.InvA;  // x <= v
-        hi = std::min(hi, edge.IncludeZero ? std::floor(v) : std::ceil(v) - 1.0);
-      }
-      else if (!(r < 0.0 || (r == 0.0 && edge.IncludeZero)))
-      {
-        empty = true;
-      }
-    }
-    if (empty || lo > hi)
-    {
-      continue;
-    }
-    const int i0 = static_cast<int>(lo), i1 = static_cast<int>(hi);
-    for (int i = i0; i <= i1; ++i)
-    {
-      const double den1 = d1(i, j), den2 = d2(i, j);
-      if (den1 == 0.0 || den2 == 0.0)
-      {
-        continue;
-      }
-      const double t1 = n1(i, j) / den1;
-      const double t2 = n2(i, j) / den2;
-      ShadeSegment(ctx, ts, i, j, std::min(t1, t2), std::max(t1, t2), st);
-    }
-  }
-}
-
-// General path: the ray against the four face half-spaces.
-void RasterClipped(const TileContext& ctx, const TetSetup& ts, int x0, int y0, int x1, int y1,
-  ThreadStats& st)
-{
-  for (int j = y0; j <= y1; ++j)
-  {
-    for (int i = x0; i <= x1; ++i)
-    {
-      double tin = 0.0, tout = std::numeric_limits<double>::infinity();
-      bool empty = false;
-      for (int m = 0; m < 4 && !empty; ++m)
-      {
-        const double num = ts.Num[m](i, j), den = ts.Den[m](i, j);
-        if (den > 0.0)
-        {
-          tout = std::min(tout, num / den);
-        }
-        else if (den < 0.0)
-        {
-          tin = std::max(tin, num / den);
-        }
-        else
-        {
-          empty = num < 0.0;
-        }
-      }
-      if (!empty && tout > tin)
-      {
-        ShadeSegment(ctx, ts, i, j, tin, tout, st);
-      }
-    }
-  }
-}
-
-// Shirley-Tuchman classification and splitting (steps III-IV), then step VI.
-// Returns the class (1-4), 0 when the projection has no area.
-int ProjectAndRaster(const TileContext& ctx, vtkIdType tet, const TetSetup& ts, int x0, int y0,
-  int x1, int y1, ThreadStats& st)
-{
-  const int32_t* v = &ctx.Mesh->Tets[4 * tet];
-  Vec2 q[4];
-  for (int k = 0; k < 4; ++k)
-  {
-    q[k] = { ctx.Screen[2 * v[k]], ctx.Screen[2 * v[k] + 1] };
-  }
-  // Classes 1, 3, 4: one vertex projects inside (or onto the boundary of)
-  // the triangle of the other three; it is the thick vertex, and the
-  // triangles fan from it to the three silhouette edges (some degenerate).
   for (int i = 0; i < 4; ++i)
   {
     const int j = (i + 1) % 4, k = (i + 2) % 4, l = (i + 3) % 4;
@@ -359,37 +180,89 @@ int ProjectAndRaster(const TileContext& ctx, vtkIdType tet, const TetSetup& ts, 
     const double s3 = Orient(q[l], q[j], q[i]) * A;
     if (s1 >= 0.0 && s2 >= 0.0 && s3 >= 0.0)
     {
-      // Triangle (i, u, w): faces opposite i (the far face) and opposite
-      // the fourth vertex.
-      RasterTriangle(ctx, ts, q[i], q[j], q[k], i, l, x0, y0, x1, y1, st);
-      RasterTriangle(ctx, ts, q[i], q[k], q[l], i, j, x0, y0, x1, y1, st);
-      RasterTriangle(ctx, ts, q[i], q[l], q[j], i, k, x0, y0, x1, y1, st);
       const int nonzero = (s1 > 0.0) + (s2 > 0.0) + (s3 > 0.0);
       return nonzero == 3 ? 1 : (nonzero == 2 ? 3 : 4);
     }
   }
-  // Class 2: the silhouette is a quadrilateral whose diagonals are two
-  // opposite edges (a, b) and (c, d); the thick vertex is their crossing.
   static const int pairs[3][4] = { { 0, 1, 2, 3 }, { 0, 2, 1, 3 }, { 0, 3, 1, 2 } };
   for (const auto& pr : pairs)
   {
-    const int a = pr[0], b = pr[1], c = pr[2], d = pr[3];
-    const double oc = Orient(q[a], q[b], q[c]), od = Orient(q[a], q[b], q[d]);
-    const double oa = Orient(q[c], q[d], q[a]), ob = Orient(q[c], q[d], q[b]);
+    const double oc = Orient(q[pr[0]], q[pr[1]], q[pr[2]]), od = Orient(q[pr[0]], q[pr[1]], q[pr[3]]);
+    const double oa = Orient(q[pr[2]], q[pr[3]], q[pr[0]]), ob = Orient(q[pr[2]], q[pr[3]], q[pr[1]]);
     if (oc * od < 0.0 && oa * ob < 0.0)
     {
-      const double tau = oa / (oa - ob);
-      const Vec2 x = { q[a].X + tau * (q[b].X - q[a].X), q[a].Y + tau * (q[b].Y - q[a].Y) };
-      // Silhouette a, c, b, d; triangle (x, u, w) lies over the two faces
-      // that contain the edge (u, w): those opposite the other two vertices.
-      RasterTriangle(ctx, ts, x, q[a], q[c], b, d, x0, y0, x1, y1, st);
-      RasterTriangle(ctx, ts, x, q[c], q[b], a, d, x0, y0, x1, y1, st);
-      RasterTriangle(ctx, ts, x, q[b], q[d], a, c, x0, y0, x1, y1, st);
-      RasterTriangle(ctx, ts, x, q[d], q[a], b, c, x0, y0, x1, y1, st);
       return 2;
     }
   }
-  return 0;  // all four projections collinear: no area
+  return 0;
+}
+
+// The tetrahedron's planes and scalar over the rectangle [x0, x1] x [y0, y1]
+// in the scan conversion's float form: relative to the corner (x0, y0) and
+// to TRef, the ray parameter of the centroid on the rectangle's middle ray,
+// each face's (numerator, denominator) scaled to magnitude 1 (t is their
+// ratio).  False where the view arithmetic overflowed (absurd coordinates).
+bool MakeScanSetup(const PreparedMesh& mesh, vtkIdType tet, const RayFrame& rf, const TetSetup& ts,
+  int x0, int y0, int x1, int y1, ScanSetup& out)
+{
+  const int32_t* v = &mesh.Tets[4 * tet];
+  const double ic = 0.5 * (x0 + x1), jc = 0.5 * (y0 + y1);
+  double od = 0.0, dd = 0.0;
+  for (int d = 0; d < 3; ++d)
+  {
+    const double c = 0.25 * (mesh.Points[3 * v[0] + d] + mesh.Points[3 * v[1] + d] +
+                              mesh.Points[3 * v[2] + d] + mesh.Points[3 * v[3] + d]);
+    const double o = rf.O[d][0] + rf.O[d][1] * ic + rf.O[d][2] * jc;
+    const double dir = rf.D[d][0] + rf.D[d][1] * ic + rf.D[d][2] * jc;
+    od += (c - o) * dir;
+    dd += dir * dir;
+  }
+  const double tref = od / dd;
+  if (!std::isfinite(tref))
+  {
+    return false;
+  }
+  out.X0 = x0;
+  out.Y0 = y0;
+  out.X1 = x1;
+  out.Y1 = y1;
+  out.TRef = static_cast<float>(tref);
+  const double tr = out.TRef;  // what the kernel subtracts from MinT and MaxT
+  for (int m = 0; m < 4; ++m)
+  {
+    const Affine& num = ts.Num[m];
+    const Affine& den = ts.Den[m];
+    const double den0 = den(x0, y0);
+    const double f[6] = { num(x0, y0) - tr * den0, num.X - tr * den.X, num.Y - tr * den.Y, den0, den.X,
+      den.Y };
+    double scale = 0.0;
+    for (const double c : f)
+    {
+      scale = std::max(scale, std::abs(c));
+    }
+    if (!(scale > 0.0 && scale < std::numeric_limits<double>::infinity()))
+    {
+      return false;
+    }
+    scale = 1.0 / scale;
+    for (int c = 0; c < 3; ++c)
+    {
+      out.Num[m][c] = static_cast<float>(f[c] * scale);
+      out.Den[m][c] = static_cast<float>(f[c + 3] * scale);
+    }
+  }
+  const double s[6] = { ts.S(x0, y0) + tr * ts.T(x0, y0), ts.S.X + tr * ts.T.X, ts.S.Y + tr * ts.T.Y,
+    ts.T(x0, y0), ts.T.X, ts.T.Y };
+  for (int c = 0; c < 3; ++c)
+  {
+    if (!(std::abs(s[c]) < 1e30 && std::abs(s[c + 3]) < 1e30))
+    {
+      return false;
+    }
+    out.S[c] = static_cast<float>(s[c]);
+    out.T[c] = static_cast<float>(s[c + 3]);
+  }
+  return true;
 }
 
 struct TileWorker
@@ -399,40 +272,49 @@ struct TileWorker
   void operator()(vtkIdType begin, vtkIdType end)
   {
     ThreadStats& st = this->Stats.Local();
+    const TileContext& ctx = this->Ctx;
     TetSetup ts;
+    ScanSetup scan;
     for (vtkIdType tile = begin; tile < end; ++tile)
     {
-      const int tx = static_cast<int>(tile % this->Ctx.TilesX);
-      const int ty = static_cast<int>(tile / this->Ctx.TilesX);
-      const int x0 = tx * this->Ctx.TileSize, y0 = ty * this->Ctx.TileSize;
-      const int x1 = std::min(this->Ctx.Width, x0 + this->Ctx.TileSize) - 1;
-      const int y1 = std::min(this->Ctx.Height, y0 + this->Ctx.TileSize) - 1;
-      for (int32_t item = this->Ctx.TileStart[tile]; item < this->Ctx.TileStart[tile + 1]; ++item)
+      const int tx = static_cast<int>(tile % ctx.TilesX);
+      const int ty = static_cast<int>(tile / ctx.TilesX);
+      const int x0 = tx * ctx.TileSize, y0 = ty * ctx.TileSize;
+      const int x1 = std::min(ctx.Width, x0 + ctx.TileSize) - 1;
+      const int y1 = std::min(ctx.Height, y0 + ctx.TileSize) - 1;
+      for (int32_t item = ctx.TileStart[tile]; item < ctx.TileStart[tile + 1]; ++item)
       {
-        const int32_t tet = this->Ctx.TileItems[item];
-        const int32_t* range = &this->Ctx.TileRange[4 * tet];
-        // Pixel rectangle of the tetrahedron within this tile.
-        SetupTet(*this->Ctx.Mesh, tet, *this->Ctx.Frame, ts);
-        const bool first = range[0] == tx && range[1] == ty;
-        if (this->Ctx.Clipped[tet])
+        const int32_t tet = ctx.TileItems[item];
+        const int32_t* box = &ctx.PixelBox[4 * tet];
+        // Steps III-VI over the tetrahedron's pixels within this tile.
+        SetupTet(*ctx.Mesh, tet, *ctx.Frame, ts);
+        if (MakeScanSetup(*ctx.Mesh, tet, *ctx.Frame, ts, std::max(x0, box[0]), std::max(y0, box[1]),
+              std::min(x1, box[2]), std::min(y1, box[3]), scan))
         {
-          RasterClipped(this->Ctx, ts, x0, y0, x1, y1, st);
-          if (first)
-          {
-            ++st.ClassCounts[0];
-          }
+          st.Fragments += ScanConvert(scan, ctx.Target, st.Batch);
+        }
+        if (box[0] / ctx.TileSize != tx || box[1] / ctx.TileSize != ty)
+        {
+          continue;  // counted in the tile of its first pixel
+        }
+        if (ctx.Clipped[tet])
+        {
+          ++st.ClassCounts[0];
           continue;
         }
-        const int cls = ProjectAndRaster(this->Ctx, tet, ts, x0, y0, x1, y1, st);
-        if (first)
+        const int32_t* v = &ctx.Mesh->Tets[4 * tet];
+        Vec2 q[4];
+        for (int k = 0; k < 4; ++k)
         {
-          static const int trianglesOfClass[5] = { 0, 3, 4, 2, 1 };
-          ++st.ClassCounts[cls];
-          st.Triangles += trianglesOfClass[cls];
+          q[k] = { ctx.Screen[2 * v[k]], ctx.Screen[2 * v[k] + 1] };
         }
+        static const int trianglesOfClass[5] = { 0, 3, 4, 2, 1 };
+        const int cls = ProjectionClass(q);
+        ++st.ClassCounts[cls];
+        st.Triangles += trianglesOfClass[cls];
       }
     }
-    st.Batch.Flush(*this->Ctx.TF, this->Ctx.RGBA);
+    st.Batch.Flush(*ctx.Target.TF, ctx.Target.RGBA);
   }
 };
 
@@ -777,14 +659,14 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
   const int ts = std::max(4, this->TileSize);
   const int tilesX = (width + ts - 1) / ts, tilesY = (height + ts - 1) / ts;
   const vtkIdType nt = mesh.NumberOfTets;
-  this->TileRange.resize(4 * nt);
+  this->PixelBox.resize(4 * nt);
   this->Clipped.resize(nt);
   vtkSMPTools::For(0, nt, [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType t = b; t < e; ++t)
     {
       const int32_t* v = &mesh.Tets[4 * t];
-      int32_t* range = &this->TileRange[4 * t];
-      range[0] = -1;
+      int32_t* box = &this->PixelBox[4 * t];
+      box[0] = -1;
       int behindNear = 0, beyondFar = 0;
       for (int k = 0; k < 4; ++k)
       {
@@ -861,10 +743,10 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
       {
         continue;
       }
-      range[0] = static_cast<int32_t>(std::max(0.0, x0)) / ts;
-      range[1] = static_cast<int32_t>(std::max(0.0, y0)) / ts;
-      range[2] = static_cast<int32_t>(std::min<double>(width - 1, x1)) / ts;
-      range[3] = static_cast<int32_t>(std::min<double>(height - 1, y1)) / ts;
+      box[0] = static_cast<int32_t>(std::max(0.0, x0));
+      box[1] = static_cast<int32_t>(std::max(0.0, y0));
+      box[2] = static_cast<int32_t>(std::min<double>(width - 1, x1));
+      box[3] = static_cast<int32_t>(std::min<double>(height - 1, y1));
     }
   });
   const int ntiles = tilesX * tilesY;
@@ -872,15 +754,15 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
   vtkIdType rendered = 0;
   for (const int32_t t : this->Order)
   {
-    const int32_t* r = &this->TileRange[4 * t];
-    if (r[0] < 0)
+    const int32_t* b = &this->PixelBox[4 * t];
+    if (b[0] < 0)
     {
       continue;
     }
     ++rendered;
-    for (int y = r[1]; y <= r[3]; ++y)
+    for (int y = b[1] / ts; y <= b[3] / ts; ++y)
     {
-      for (int x = r[0]; x <= r[2]; ++x)
+      for (int x = b[0] / ts; x <= b[2] / ts; ++x)
       {
         ++this->TileStart[y * tilesX + x + 1];
       }
@@ -900,14 +782,14 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
     std::vector<int32_t> fill(this->TileStart.begin(), this->TileStart.end() - 1);
     for (const int32_t t : this->Order)
     {
-      const int32_t* r = &this->TileRange[4 * t];
-      if (r[0] < 0)
+      const int32_t* b = &this->PixelBox[4 * t];
+      if (b[0] < 0)
       {
         continue;
       }
-      for (int y = r[1]; y <= r[3]; ++y)
+      for (int y = b[1] / ts; y <= b[3] / ts; ++y)
       {
-        for (int x = r[0]; x <= r[2]; ++x)
+        for (int x = b[0] / ts; x <= b[2] / ts; ++x)
         {
           this->TileItems[fill[y * tilesX + x]++] = t;
         }
@@ -925,17 +807,18 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
   t0 = Now();
   TileContext ctx;
   ctx.Mesh = &mesh;
-  ctx.TF = &tf;
   ctx.Frame = &rf;
   ctx.Screen = this->Screen.data();
-  ctx.TileRange = this->TileRange.data();
+  ctx.PixelBox = this->PixelBox.data();
   ctx.Clipped = this->Clipped.data();
   ctx.TileStart = this->TileStart.data();
   ctx.TileItems = this->TileItems.data();
-  ctx.RayLength = this->RayLength.data();
-  ctx.MinT = minT;
-  ctx.MaxT = maxT;
-  ctx.RGBA = rgba;
+  ctx.Target.Width = width;
+  ctx.Target.RayLength = this->RayLength.data();
+  ctx.Target.MinT = minT;
+  ctx.Target.MaxT = maxT;
+  ctx.Target.RGBA = rgba;
+  ctx.Target.TF = &tf;
   ctx.Width = width;
   ctx.Height = height;
   ctx.TileSize = ts;

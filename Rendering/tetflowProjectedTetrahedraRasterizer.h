@@ -79,7 +79,7 @@ private:
   std::vector<float> NearClip;  // z + w in clip space (>= 0: in front of the near plane)
   std::vector<float> FarClip;   // w - z
   std::vector<int32_t> Order;
-  std::vector<int32_t> TileRange;  // 4 per tet: tx0, ty0, tx1, ty1 (tx0 < 0: culled)
+  std::vector<int32_t> PixelBox;  // 4 per tet: x0, y0, x1, y1, inclusive (x0 < 0: culled)
   std::vector<uint8_t> Clipped;
   std::vector<int32_t> TileStart, TileItems;
   std::vector<float> RayLength, MinT, MaxT;

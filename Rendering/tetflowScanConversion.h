@@ -1,0 +1,66 @@
+// Step V, scan conversion: which pixels of a rectangle a tetrahedron covers,
+// and the segment of each pixel's ray inside it.
+//
+// A tetrahedron is the intersection of its four face half-spaces, so along
+// a pixel's ray o + t d it is the interval
+//
+//   t_in  = max(t_min, max over faces with n.d < 0 of t_f),
+//   t_out = min(t_max, min over faces with n.d > 0 of t_f),
+//   t_f   = n.(a - o) / n.d     (n outward, a on the face),
+//
+// empty where t_out <= t_in or a face parallel to the ray has the ray
+// outside.  Numerator and denominator are affine in the pixel indices.  No
+// triangle edges and no tie rules are needed: the segment's length goes
+// continuously to 0 at the projection's silhouette, so a ray through a
+// shared edge or vertex adds nothing twice, and the tetrahedra that share
+// a face meet at the same t (up to rounding) on either side of it.
+//
+// The per-pixel arithmetic is in float, relative to the rectangle's corner
+// and to a ray parameter TRef at the tetrahedron (the setup, in double,
+// subtracts TRef n.d from each numerator): every quantity is then of the
+// tetrahedron's own size, so float keeps ~7 digits of the segment's length
+// even far from the camera.  The AVX2 kernel does eight pixels of a row at
+// once and writes the fragments it finds packed into the batch; the scalar
+// kernel does the same operations in the same order (no fused
+// multiply-adds, exact division), so both find the same fragments.
+
+#ifndef tetflowScanConversion_h
+#define tetflowScanConversion_h
+
+#include <cstdint>
+
+namespace tetflow
+{
+struct FragmentBatch;
+struct TransferFunction;
+
+/** One tetrahedron over the pixel rectangle [X0, X1] x [Y0, Y1]; at pixel
+ *  (X0 + di, Y0 + dj) each affine function is f[0] + f[1] di + f[2] dj. */
+struct ScanSetup
+{
+  int X0, Y0, X1, Y1;
+  float Num[4][3];  // n.(a - o) - TRef n.d, per face
+  float Den[4][3];  // n.d
+  float S[3];       // the scalar at t = TRef along the ray
+  float T[3];       // its change per unit t
+  float TRef;
+};
+
+/** The image and its per-pixel ray data, shared by all tetrahedra. */
+struct ScanTarget
+{
+  int Width;
+  const float* RayLength;  // |d| per pixel
+  const float* MinT;       // per pixel, or null (then 0: the near plane)
+  const float* MaxT;       // per pixel, or null (then 1: the far plane)
+  float* RGBA;             // pixels already opaque are skipped
+  const TransferFunction* TF;  // to flush the batch when it fills
+};
+
+/** Appends a fragment (pixel, scalar at entry and exit, length) to batch
+ *  for every pixel of the rectangle whose ray passes through the
+ *  tetrahedron, in row order; returns how many. */
+int64_t ScanConvert(const ScanSetup& setup, const ScanTarget& target, FragmentBatch& batch);
+}
+
+#endif
