@@ -20,191 +20,229 @@ void IntegrateOne(const TransferFunction& tf, FragmentBatch& b, int k)
   tf.IntegrateSegment(b.Front[k], b.Back[k], b.Length[k], acc);
   for (int c = 0; c < 4; ++c)
   {
-    b.Color[c][k] = acc[c];
+    b.Color[c][k] = static_cast<float>(acc[c]);
   }
 }
 
 #ifdef TETFLOW_AVX2_PATH
-// The kernels of tetflowRaySegmentIntegral.h, four lanes at a time, term for
-// term (FastExp, ThinMeanTransmittance, the Gauss-Legendre rule).
-TETFLOW_AVX2 inline __m256d Exp4(__m256d x)
+// Float versions, eight lanes.  exp(x), x <= 0: x = k ln 2 + y with k an
+// integer and |y| <= ln(2)/2 (ln 2 split in two for an exact k ln 2), e^y
+// by its Taylor series to y^7 (remainder below 4e-9), 2^k in the exponent.
+TETFLOW_AVX2 inline __m256 Exp8(__m256 x)
 {
-  const __m256d round = _mm256_set1_pd(6755399441055744.0);
-  const __m256d t = _mm256_mul_pd(x, _mm256_set1_pd(1.4426950408889634));
-  const __m256d tr = _mm256_add_pd(t, round);
-  const __m256d k = _mm256_sub_pd(tr, round);
-  const __m256d y = _mm256_mul_pd(_mm256_sub_pd(t, k), _mm256_set1_pd(0.6931471805599453));
-  const __m256d y2 = _mm256_mul_pd(y, y), y4 = _mm256_mul_pd(y2, y2);
-  const __m256d one = _mm256_set1_pd(1.0);
-  const __m256d p01 = _mm256_add_pd(one, y);
-  const __m256d p23 = _mm256_fmadd_pd(y, _mm256_set1_pd(1.0 / 6), _mm256_set1_pd(0.5));
-  const __m256d p45 = _mm256_fmadd_pd(y, _mm256_set1_pd(1.0 / 120), _mm256_set1_pd(1.0 / 24));
-  const __m256d p67 = _mm256_fmadd_pd(y, _mm256_set1_pd(1.0 / 5040), _mm256_set1_pd(1.0 / 720));
-  const __m256d p = _mm256_fmadd_pd(y4, _mm256_fmadd_pd(y2, p67, p45), _mm256_fmadd_pd(y2, p23, p01));
-  // 2^k: the integer k sits in the low bits of tr's mantissa.
-  const __m256i ki = _mm256_sub_epi64(_mm256_castpd_si256(tr), _mm256_castpd_si256(round));
-  const __m256i bits = _mm256_slli_epi64(_mm256_add_epi64(ki, _mm256_set1_epi64x(1023)), 52);
-  const __m256d r = _mm256_mul_pd(p, _mm256_castsi256_pd(bits));
-  return _mm256_blendv_pd(r, _mm256_setzero_pd(), _mm256_cmp_pd(x, _mm256_set1_pd(-700.0), _CMP_LT_OQ));
+  const __m256 k = _mm256_round_ps(_mm256_mul_ps(x, _mm256_set1_ps(1.44269504f)),
+    _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  __m256 y = _mm256_fnmadd_ps(k, _mm256_set1_ps(0.693145751953125f), x);
+  y = _mm256_fnmadd_ps(k, _mm256_set1_ps(1.428606765330187e-06f), y);
+  __m256 p = _mm256_fmadd_ps(y, _mm256_set1_ps(1.0f / 5040), _mm256_set1_ps(1.0f / 720));
+  p = _mm256_fmadd_ps(p, y, _mm256_set1_ps(1.0f / 120));
+  p = _mm256_fmadd_ps(p, y, _mm256_set1_ps(1.0f / 24));
+  p = _mm256_fmadd_ps(p, y, _mm256_set1_ps(1.0f / 6));
+  p = _mm256_fmadd_ps(p, y, _mm256_set1_ps(0.5f));
+  p = _mm256_fmadd_ps(p, y, _mm256_set1_ps(1.0f));
+  p = _mm256_fmadd_ps(p, y, _mm256_set1_ps(1.0f));
+  const __m256i bits = _mm256_slli_epi32(_mm256_add_epi32(_mm256_cvtps_epi32(k), _mm256_set1_epi32(127)), 23);
+  const __m256 r = _mm256_mul_ps(p, _mm256_castsi256_ps(bits));
+  return _mm256_blendv_ps(r, _mm256_setzero_ps(), _mm256_cmp_ps(x, _mm256_set1_ps(-87.0f), _CMP_LT_OQ));
 }
 
-TETFLOW_AVX2 inline __m256d c(double v)
+TETFLOW_AVX2 inline __m256 cf(float v)
 {
-  return _mm256_set1_pd(v);
+  return _mm256_set1_ps(v);
 }
 
-TETFLOW_AVX2 inline __m256d mul(__m256d x, __m256d y)
+// Thin segments (a, b <= 0.1): 1 - Psi = sum_n (-1)^(n+1)/n! int_0^1 g^n,
+// g = a u + k u^2 (the series of ThinMeanTransmittance without its leading
+// 1), and 1 - zeta = 1 - e^-m, m = (a + b)/2, to m^6 (remainder < 3e-11 m).
+TETFLOW_AVX2 inline void ThinWeights8(__m256 a, __m256 b, __m256& oneMinusPsi, __m256& oneMinusZeta)
 {
-  return _mm256_mul_pd(x, y);
+  const __m256 k = _mm256_mul_ps(cf(0.5f), _mm256_sub_ps(b, a));
+  const __m256 a2 = _mm256_mul_ps(a, a), k2 = _mm256_mul_ps(k, k), ak = _mm256_mul_ps(a, k);
+  const __m256 a3 = _mm256_mul_ps(a2, a), k3 = _mm256_mul_ps(k2, k);
+  const __m256 g1 = _mm256_fmadd_ps(a, cf(0.5f), _mm256_mul_ps(k, cf(1.0f / 3)));
+  const __m256 g2 = _mm256_fmadd_ps(a2, cf(1.0f / 3), _mm256_fmadd_ps(ak, cf(0.5f), _mm256_mul_ps(k2, cf(0.2f))));
+  const __m256 g3 = _mm256_fmadd_ps(a3, cf(0.25f),
+    _mm256_fmadd_ps(_mm256_mul_ps(a2, k), cf(0.6f),
+      _mm256_fmadd_ps(_mm256_mul_ps(a, k2), cf(0.5f), _mm256_mul_ps(k3, cf(1.0f / 7)))));
+  const __m256 g4 = _mm256_fmadd_ps(_mm256_mul_ps(a2, a2), cf(0.2f),
+    _mm256_fmadd_ps(_mm256_mul_ps(a3, k), cf(2.0f / 3),
+      _mm256_fmadd_ps(_mm256_mul_ps(a2, k2), cf(6.0f / 7),
+        _mm256_fmadd_ps(_mm256_mul_ps(a, k3), cf(0.5f), _mm256_mul_ps(_mm256_mul_ps(k2, k2), cf(1.0f / 9))))));
+  const __m256 g5 = _mm256_fmadd_ps(_mm256_mul_ps(_mm256_mul_ps(a2, a2), a), cf(1.0f / 6),
+    _mm256_fmadd_ps(_mm256_mul_ps(_mm256_mul_ps(a2, a2), k), cf(5.0f / 7),
+      _mm256_fmadd_ps(_mm256_mul_ps(a3, k2), cf(1.25f),
+        _mm256_fmadd_ps(_mm256_mul_ps(a2, k3), cf(10.0f / 9),
+          _mm256_fmadd_ps(_mm256_mul_ps(a, _mm256_mul_ps(k2, k2)), cf(0.5f),
+            _mm256_mul_ps(_mm256_mul_ps(k2, k3), cf(1.0f / 11)))))));
+  const __m256 w = _mm256_fmadd_ps(g5, cf(1.0f / 120), _mm256_fnmadd_ps(g4, cf(1.0f / 24), _mm256_mul_ps(g3, cf(1.0f / 6))));
+  oneMinusPsi = _mm256_add_ps(_mm256_fnmadd_ps(g2, cf(0.5f), g1), w);
+  const __m256 m = _mm256_mul_ps(cf(0.5f), _mm256_add_ps(a, b));
+  __m256 q = _mm256_fnmadd_ps(m, cf(1.0f / 6), cf(1.0f));
+  q = _mm256_fnmadd_ps(_mm256_mul_ps(m, cf(0.2f)), q, cf(1.0f));
+  q = _mm256_fnmadd_ps(_mm256_mul_ps(m, cf(0.25f)), q, cf(1.0f));
+  q = _mm256_fnmadd_ps(_mm256_mul_ps(m, cf(1.0f / 3)), q, cf(1.0f));
+  q = _mm256_fnmadd_ps(_mm256_mul_ps(m, cf(0.5f)), q, cf(1.0f));
+  oneMinusZeta = _mm256_mul_ps(m, q);
 }
 
-TETFLOW_AVX2 inline __m256d Thin4(__m256d a, __m256d b)
+// Psi of moderate segments (a, b <= 2): the 6-point Gauss-Legendre rule.
+TETFLOW_AVX2 inline __m256 GaussLegendre8(__m256 a, __m256 b)
 {
-  const __m256d k = _mm256_mul_pd(_mm256_set1_pd(0.5), _mm256_sub_pd(b, a));
-  const __m256d a2 = _mm256_mul_pd(a, a), k2 = _mm256_mul_pd(k, k), ak = _mm256_mul_pd(a, k);
-  const __m256d a3 = _mm256_mul_pd(a2, a), k3 = _mm256_mul_pd(k2, k);
-  const __m256d g1 = _mm256_fmadd_pd(a, c(0.5), mul(k, c(1.0 / 3)));
-  const __m256d g2 = _mm256_fmadd_pd(a2, c(1.0 / 3), _mm256_fmadd_pd(ak, c(0.5), mul(k2, c(0.2))));
-  const __m256d g3 = _mm256_fmadd_pd(a3, c(0.25),
-    _mm256_fmadd_pd(mul(a2, k), c(0.6), _mm256_fmadd_pd(mul(a, k2), c(0.5), mul(k3, c(1.0 / 7)))));
-  const __m256d g4 = _mm256_fmadd_pd(mul(a2, a2), c(0.2),
-    _mm256_fmadd_pd(mul(a3, k), c(2.0 / 3),
-      _mm256_fmadd_pd(mul(a2, k2), c(6.0 / 7),
-        _mm256_fmadd_pd(mul(a, k3), c(0.5), mul(mul(k2, k2), c(1.0 / 9))))));
-  const __m256d g5 = _mm256_fmadd_pd(mul(mul(a2, a2), a), c(1.0 / 6),
-    _mm256_fmadd_pd(mul(mul(a2, a2), k), c(5.0 / 7),
-      _mm256_fmadd_pd(mul(a3, k2), c(1.25),
-        _mm256_fmadd_pd(mul(a2, k3), c(10.0 / 9),
-          _mm256_fmadd_pd(mul(a, mul(k2, k2)), c(0.5), mul(mul(k2, k3), c(1.0 / 11)))))));
-  __m256d psi = _mm256_sub_pd(c(1.0), g1);
-  psi = _mm256_fmadd_pd(g2, c(0.5), psi);
-  psi = _mm256_fnmadd_pd(g3, c(1.0 / 6), psi);
-  psi = _mm256_fmadd_pd(g4, c(1.0 / 24), psi);
-  return _mm256_fnmadd_pd(g5, c(1.0 / 120), psi);
-}
-
-TETFLOW_AVX2 inline __m256d GaussLegendre4(__m256d a, __m256d b)
-{
-  static const double x[3] = { 0.2386191860831969, 0.6612093864662645, 0.9324695142031521 };
-  static const double w[3] = { 0.4679139345726910, 0.3607615730481386, 0.1713244923791704 };
-  const __m256d k = _mm256_mul_pd(_mm256_set1_pd(0.5), _mm256_sub_pd(b, a));
-  __m256d sum = _mm256_setzero_pd();
+  static const float x[3] = { 0.2386191860831969f, 0.6612093864662645f, 0.9324695142031521f };
+  static const float w[3] = { 0.4679139345726910f, 0.3607615730481386f, 0.1713244923791704f };
+  const __m256 k = _mm256_mul_ps(cf(0.5f), _mm256_sub_ps(b, a));
+  const __m256 sign = cf(-0.0f);
+  __m256 sum = _mm256_setzero_ps();
   for (int i = 0; i < 3; ++i)
   {
-    const __m256d u0 = _mm256_set1_pd(0.5 * (1.0 - x[i])), u1 = _mm256_set1_pd(0.5 * (1.0 + x[i]));
-    const __m256d e0 = Exp4(_mm256_xor_pd(_mm256_mul_pd(u0, _mm256_fmadd_pd(k, u0, a)), _mm256_set1_pd(-0.0)));
-    const __m256d e1 = Exp4(_mm256_xor_pd(_mm256_mul_pd(u1, _mm256_fmadd_pd(k, u1, a)), _mm256_set1_pd(-0.0)));
-    sum = _mm256_fmadd_pd(_mm256_set1_pd(w[i]), _mm256_add_pd(e0, e1), sum);
+    const __m256 u0 = cf(0.5f * (1.0f - x[i])), u1 = cf(0.5f * (1.0f + x[i]));
+    const __m256 e0 = Exp8(_mm256_xor_ps(_mm256_mul_ps(u0, _mm256_fmadd_ps(k, u0, a)), sign));
+    const __m256 e1 = Exp8(_mm256_xor_ps(_mm256_mul_ps(u1, _mm256_fmadd_ps(k, u1, a)), sign));
+    sum = _mm256_fmadd_ps(cf(w[i]), _mm256_add_ps(e0, e1), sum);
   }
-  return _mm256_mul_pd(_mm256_set1_pd(0.5), sum);
+  return _mm256_mul_ps(cf(0.5f), sum);
 }
 
-// Padded interval of each lane's scalar in one step: the bucket's first
-// interval, one up if the scalar is past the node that ends it, and
-// `settled` where the next node is not passed too (a bucket holds at most
-// one node unless the nodes are closer than 2^-16 of the range).
-TETFLOW_AVX2 inline __m128i Interval4(const TransferFunction& tf, __m256d s, __m256d& settled)
+// The padded interval of each lane's scalar (as Interval4), and `settled`
+// only where the float lookup is certain: below the bucket's second node
+// and at or past the interval's start (or below the first node).
+TETFLOW_AVX2 inline __m256i Interval8(const TransferFunction& tf, __m256 s, __m256& settled, __m256& start)
 {
-  __m256d u = _mm256_mul_pd(_mm256_sub_pd(s, _mm256_set1_pd(tf.X[0])), _mm256_set1_pd(tf.BucketScale));
-  u = _mm256_max_pd(u, _mm256_set1_pd(-1.0));  // (a NaN becomes -1)
-  u = _mm256_min_pd(u, _mm256_set1_pd(static_cast<double>(tf.Bucket.size() - 1)));
-  const __m128i bucket = _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_floor_pd(u), _mm256_set1_pd(1.0)));
-  const __m128i first = _mm_i32gather_epi32(tf.BucketFirst.data(), bucket, 4);
-  const __m256d node = _mm256_i32gather_pd(tf.BucketNode.data(), bucket, 8);
-  settled = _mm256_cmp_pd(s, _mm256_i32gather_pd(tf.BucketSecondNode.data(), bucket, 8), _CMP_LT_OQ);
-  const __m128i up = _mm256_cvtpd_epi32(_mm256_and_pd(_mm256_cmp_pd(s, node, _CMP_GE_OQ), _mm256_set1_pd(1.0)));
-  return _mm_add_epi32(first, up);
+  __m256 u = _mm256_mul_ps(_mm256_sub_ps(s, cf(static_cast<float>(tf.X[0]))), cf(static_cast<float>(tf.BucketScale)));
+  u = _mm256_max_ps(u, cf(-1.0f));  // (a NaN becomes -1)
+  u = _mm256_min_ps(u, cf(static_cast<float>(tf.Bucket.size() - 1)));
+  const __m256i bucket = _mm256_cvttps_epi32(_mm256_add_ps(_mm256_floor_ps(u), cf(1.0f)));
+  const __m256i first = _mm256_i32gather_epi32(tf.BucketFirst.data(), bucket, 4);
+  const __m256 node = _mm256_i32gather_ps(tf.BucketNodeF.data(), bucket, 4);
+  const __m256 second = _mm256_i32gather_ps(tf.BucketSecondNodeF.data(), bucket, 4);
+  const __m256i index = _mm256_sub_epi32(first, _mm256_castps_si256(_mm256_cmp_ps(s, node, _CMP_GE_OQ)));
+  start = _mm256_i32gather_ps(tf.PadStartF.data(), index, 4);
+  const __m256 belowAll = _mm256_castsi256_ps(_mm256_cmpeq_epi32(index, _mm256_setzero_si256()));
+  settled = _mm256_and_ps(_mm256_cmp_ps(s, second, _CMP_LT_OQ),
+    _mm256_or_ps(belowAll, _mm256_cmp_ps(s, start, _CMP_GE_OQ)));
+  return index;
 }
 
-TETFLOW_AVX2 inline void Gather4(const std::vector<double>* table, __m128i index, __m256d out[4])
+// Eight fragments, each within one linear piece (the common case).  Returns
+// the lanes that are not (several pieces, a doubtful lookup, or deeper than
+// 2): those are left to the double walk.
+TETFLOW_AVX2 int IntegrateSinglePiece8(const TransferFunction& tf, __m256 sf, __m256 sb, __m256 length, __m256 out[4])
 {
+  __m256 settledFront, settledBack, start, startBack;
+  const __m256i index = Interval8(tf, sf, settledFront, start);
+  const __m256i indexBack = Interval8(tf, sb, settledBack, startBack);
+  const __m256 simple = _mm256_and_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(index, indexBack)),
+    _mm256_and_ps(settledFront, settledBack));
+  const __m256 w = _mm256_sub_ps(sf, start);
+  const __m256 ds = _mm256_sub_ps(sb, sf);
+  __m256 front[4], back[4];
   for (int c = 0; c < 4; ++c)
   {
-    out[c] = _mm256_i32gather_pd(table[c].data(), index, 8);
+    const __m256 slope = _mm256_i32gather_ps(tf.PadSlopeF[c].data(), index, 4);
+    front[c] = _mm256_fmadd_ps(w, slope, _mm256_i32gather_ps(tf.PadValueF[c].data(), index, 4));
+    back[c] = _mm256_fmadd_ps(ds, slope, front[c]);
   }
+  const __m256 da = _mm256_mul_ps(front[3], length), db = _mm256_mul_ps(back[3], length);
+  const __m256 thin = _mm256_and_ps(_mm256_cmp_ps(da, cf(0.1f), _CMP_LE_OQ), _mm256_cmp_ps(db, cf(0.1f), _CMP_LE_OQ));
+  const __m256 moderate = _mm256_and_ps(_mm256_cmp_ps(da, cf(2.0f), _CMP_LE_OQ), _mm256_cmp_ps(db, cf(2.0f), _CMP_LE_OQ));
+  const __m256 ok = _mm256_and_ps(simple, moderate);
+  __m256 wf, alpha;
+  ThinWeights8(da, db, wf, alpha);
+  if (_mm256_movemask_ps(_mm256_andnot_ps(thin, ok)))
+  {
+    const __m256 zeta = Exp8(_mm256_mul_ps(cf(-0.5f), _mm256_add_ps(da, db)));
+    const __m256 psi = GaussLegendre8(da, db);
+    wf = _mm256_blendv_ps(_mm256_sub_ps(cf(1.0f), psi), wf, thin);
+    alpha = _mm256_blendv_ps(_mm256_sub_ps(cf(1.0f), zeta), alpha, thin);
+  }
+  const __m256 wb = _mm256_sub_ps(alpha, wf);
+  for (int c = 0; c < 3; ++c)
+  {
+    out[c] = _mm256_fmadd_ps(front[c], wf, _mm256_mul_ps(back[c], wb));
+  }
+  out[3] = alpha;
+  return 0xFF & ~_mm256_movemask_ps(ok);
 }
 
-// The fragments of lanes k..k+3: the segment walked piece by piece (one
-// linear piece of the transfer function each, all lanes in step), each
-// piece integrated and composited front to back within the fragment.  A
-// lane whose piece is deeper than 2 (outside the series and the
-// Gauss-Legendre rule) is left to the scalar code.
-TETFLOW_AVX2 int Integrate4(const TransferFunction& tf, __m256d sf, __m256d sb, __m256d length, __m256d acc[4])
+// The fragments of eight lanes walked piece by piece (one linear piece of
+// the transfer function each, all lanes in step), each piece integrated
+// and composited front to back within its fragment.  Returns the lanes
+// left to the scalar code: a piece deeper than 2 (outside the series and
+// the Gauss-Legendre rule), or a float lookup in doubt.
+TETFLOW_AVX2 int Integrate8(const TransferFunction& tf, __m256 sf, __m256 sb, __m256 length, __m256 acc[4])
 {
-  const __m256d one = _mm256_set1_pd(1.0), zero = _mm256_setzero_pd();
-  const __m256d ds = _mm256_sub_pd(sb, sf);
-  const __m256d up = _mm256_cmp_pd(ds, zero, _CMP_GT_OQ), down = _mm256_cmp_pd(ds, zero, _CMP_LT_OQ);
-  __m256d settled;
-  __m128i index = Interval4(tf, sf, settled);
+  const __m256 one = cf(1.0f), zero = _mm256_setzero_ps();
+  const __m256 ds = _mm256_sub_ps(sb, sf);
+  const __m256 up = _mm256_cmp_ps(ds, zero, _CMP_GT_OQ), down = _mm256_cmp_ps(ds, zero, _CMP_LT_OQ);
+  __m256 settled, start;
+  __m256i index = Interval8(tf, sf, settled, start);
   // This interval: its start, start value and slope.
-  __m256d base[4], slope[4], value[4], next[4];
-  Gather4(tf.PadValue, index, base);
-  Gather4(tf.PadSlope, index, slope);
-  __m256d start = _mm256_i32gather_pd(tf.PadStart.data(), index, 8);
+  __m256 base[4], slope[4], value[4], next[4];
   for (int c = 0; c < 4; ++c)
   {
-    value[c] = _mm256_fmadd_pd(_mm256_sub_pd(sf, start), slope[c], base[c]);
+    base[c] = _mm256_i32gather_ps(tf.PadValueF[c].data(), index, 4);
+    slope[c] = _mm256_i32gather_ps(tf.PadSlopeF[c].data(), index, 4);
+    value[c] = _mm256_fmadd_ps(_mm256_sub_ps(sf, start), slope[c], base[c]);
+    acc[c] = zero;
   }
-  acc[0] = acc[1] = acc[2] = acc[3] = zero;
-  __m256d u0 = zero;
-  __m256d active = settled;
-  __m256d fail = _mm256_andnot_pd(settled, _mm256_castsi256_pd(_mm256_set1_epi64x(-1)));
+  __m256 u0 = zero;
+  __m256 active = settled;
+  __m256 fail = _mm256_andnot_ps(settled, _mm256_castsi256_ps(_mm256_set1_epi32(-1)));
   for (;;)
   {
     // The node that ends this piece in the ray's direction, if before sb.
-    const __m256d above = _mm256_i32gather_pd(tf.PadNext.data(), index, 8);
-    const __m256d crossUp = _mm256_and_pd(up, _mm256_cmp_pd(sb, above, _CMP_GT_OQ));
-    const __m256d notFirst =
-      _mm256_castsi256_pd(_mm256_cvtepi32_epi64(_mm_cmpgt_epi32(index, _mm_setzero_si128())));
-    const __m256d crossDown = _mm256_and_pd(_mm256_and_pd(down, notFirst), _mm256_cmp_pd(sb, start, _CMP_LT_OQ));
-    const __m256d cross = _mm256_and_pd(active, _mm256_or_pd(crossUp, crossDown));
+    const __m256 above = _mm256_i32gather_ps(tf.PadNextF.data(), index, 4);
+    const __m256 crossUp = _mm256_and_ps(up, _mm256_cmp_ps(sb, above, _CMP_GT_OQ));
+    const __m256 notFirst = _mm256_castsi256_ps(_mm256_cmpgt_epi32(index, _mm256_setzero_si256()));
+    const __m256 crossDown = _mm256_and_ps(_mm256_and_ps(down, notFirst), _mm256_cmp_ps(sb, start, _CMP_LT_OQ));
+    const __m256 cross = _mm256_and_ps(active, _mm256_or_ps(crossUp, crossDown));
     // The value where the piece ends: at sb within this interval, or the
     // node's (up: the next interval's start value; down: this one's).
     for (int c = 0; c < 4; ++c)
     {
-      next[c] = _mm256_fmadd_pd(_mm256_sub_pd(sb, start), slope[c], base[c]);
+      next[c] = _mm256_fmadd_ps(_mm256_sub_ps(sb, start), slope[c], base[c]);
     }
-    __m256d u1 = one;
-    __m128i nextIndex = index;
-    if (_mm256_movemask_pd(cross))
+    __m256 u1 = one;
+    __m256i nextIndex = index;
+    if (_mm256_movemask_ps(cross))
     {
-      const __m256d node = _mm256_blendv_pd(start, above, crossUp);
-      u1 = _mm256_blendv_pd(one, _mm256_div_pd(_mm256_sub_pd(node, sf), _mm256_blendv_pd(one, ds, cross)), cross);
-      const __m128i stepUp = _mm256_cvtpd_epi32(_mm256_and_pd(_mm256_and_pd(cross, crossUp), one));
-      const __m128i stepDown = _mm256_cvtpd_epi32(_mm256_and_pd(_mm256_and_pd(cross, crossDown), one));
-      nextIndex = _mm_sub_epi32(_mm_add_epi32(index, stepUp), stepDown);
-      __m256d nodeValue[4];
-      Gather4(tf.PadValue, _mm_max_epi32(index, nextIndex), nodeValue);
+      const __m256 node = _mm256_blendv_ps(start, above, crossUp);
+      u1 = _mm256_blendv_ps(one, _mm256_div_ps(_mm256_sub_ps(node, sf), _mm256_blendv_ps(one, ds, cross)), cross);
+      const __m256i stepUp = _mm256_castps_si256(_mm256_and_ps(cross, crossUp));      // -1 where stepping up
+      const __m256i stepDown = _mm256_castps_si256(_mm256_and_ps(cross, crossDown));  // -1 where down
+      nextIndex = _mm256_add_epi32(_mm256_sub_epi32(index, stepUp), stepDown);
+      const __m256i atNode = _mm256_max_epi32(index, nextIndex);
       for (int c = 0; c < 4; ++c)
       {
-        next[c] = _mm256_blendv_pd(next[c], nodeValue[c], cross);
+        next[c] = _mm256_blendv_ps(next[c], _mm256_i32gather_ps(tf.PadValueF[c].data(), atNode, 4), cross);
       }
     }
-    const __m256d piece = _mm256_mul_pd(length, _mm256_sub_pd(u1, u0));
-    const __m256d da = _mm256_mul_pd(value[3], piece), db = _mm256_mul_pd(next[3], piece);
-    const __m256d thin = _mm256_and_pd(_mm256_cmp_pd(da, _mm256_set1_pd(0.1), _CMP_LE_OQ),
-      _mm256_cmp_pd(db, _mm256_set1_pd(0.1), _CMP_LE_OQ));
-    const __m256d moderate = _mm256_and_pd(_mm256_cmp_pd(da, _mm256_set1_pd(2.0), _CMP_LE_OQ),
-      _mm256_cmp_pd(db, _mm256_set1_pd(2.0), _CMP_LE_OQ));
-    fail = _mm256_or_pd(fail, _mm256_andnot_pd(moderate, active));
-    const __m256d live = _mm256_and_pd(active, moderate);
-    const __m256d zeta = Exp4(_mm256_mul_pd(_mm256_set1_pd(-0.5), _mm256_add_pd(da, db)));
-    __m256d psi = Thin4(da, db);
-    if (_mm256_movemask_pd(_mm256_andnot_pd(thin, live)))
+    const __m256 piece = _mm256_mul_ps(length, _mm256_sub_ps(u1, u0));
+    const __m256 da = _mm256_mul_ps(value[3], piece), db = _mm256_mul_ps(next[3], piece);
+    const __m256 thin = _mm256_and_ps(_mm256_cmp_ps(da, cf(0.1f), _CMP_LE_OQ), _mm256_cmp_ps(db, cf(0.1f), _CMP_LE_OQ));
+    const __m256 moderate = _mm256_and_ps(_mm256_cmp_ps(da, cf(2.0f), _CMP_LE_OQ), _mm256_cmp_ps(db, cf(2.0f), _CMP_LE_OQ));
+    fail = _mm256_or_ps(fail, _mm256_andnot_ps(moderate, active));
+    const __m256 live = _mm256_and_ps(active, moderate);
+    __m256 wf, alpha;
+    ThinWeights8(da, db, wf, alpha);
+    if (_mm256_movemask_ps(_mm256_andnot_ps(thin, live)))
     {
-      psi = _mm256_blendv_pd(GaussLegendre4(da, db), psi, thin);
+      const __m256 zeta = Exp8(_mm256_mul_ps(cf(-0.5f), _mm256_add_ps(da, db)));
+      const __m256 psi = GaussLegendre8(da, db);
+      wf = _mm256_blendv_ps(_mm256_sub_ps(one, psi), wf, thin);
+      alpha = _mm256_blendv_ps(_mm256_sub_ps(one, zeta), alpha, thin);
     }
+    const __m256 wb = _mm256_sub_ps(alpha, wf);
     // Under what the fragment's earlier pieces left; lanes not live add 0.
-    const __m256d remaining = _mm256_sub_pd(one, acc[3]);
-    const __m256d wf = _mm256_mul_pd(remaining, _mm256_sub_pd(one, psi));
-    const __m256d wb = _mm256_mul_pd(remaining, _mm256_sub_pd(psi, zeta));
+    const __m256 remaining = _mm256_sub_ps(one, acc[3]);
     for (int c = 0; c < 3; ++c)
     {
-      acc[c] = _mm256_add_pd(acc[c], _mm256_and_pd(live, _mm256_fmadd_pd(value[c], wf, _mm256_mul_pd(next[c], wb))));
+      acc[c] = _mm256_add_ps(acc[c],
+        _mm256_and_ps(live, _mm256_mul_ps(remaining, _mm256_fmadd_ps(value[c], wf, _mm256_mul_ps(next[c], wb)))));
     }
-    acc[3] = _mm256_add_pd(acc[3], _mm256_and_pd(live, _mm256_mul_pd(remaining, _mm256_sub_pd(one, zeta))));
-    active = _mm256_and_pd(cross, live);
-    if (!_mm256_movemask_pd(active))
+    acc[3] = _mm256_add_ps(acc[3], _mm256_and_ps(live, _mm256_mul_ps(remaining, alpha)));
+    active = _mm256_and_ps(cross, live);
+    if (!_mm256_movemask_ps(active))
     {
       break;
     }
@@ -213,49 +251,12 @@ TETFLOW_AVX2 int Integrate4(const TransferFunction& tf, __m256d sf, __m256d sb, 
     for (int c = 0; c < 4; ++c)
     {
       value[c] = next[c];
+      base[c] = _mm256_i32gather_ps(tf.PadValueF[c].data(), index, 4);
+      slope[c] = _mm256_i32gather_ps(tf.PadSlopeF[c].data(), index, 4);
     }
-    Gather4(tf.PadValue, index, base);
-    Gather4(tf.PadSlope, index, slope);
-    start = _mm256_i32gather_pd(tf.PadStart.data(), index, 8);
+    start = _mm256_i32gather_ps(tf.PadStartF.data(), index, 4);
   }
-  return _mm256_movemask_pd(fail);
-}
-
-// One linear piece per lane (the common case): front and back in the same
-// interval, found in an earlier pass.  Returns the lanes that are not
-// (several pieces, or deeper than 2): those are left to Integrate4.
-TETFLOW_AVX2 int IntegrateSinglePiece4(const TransferFunction& tf, __m128i index, __m256d simple,
-  __m256d sf, __m256d sb, __m256d length, __m256d out[4])
-{
-  const __m256d one = _mm256_set1_pd(1.0);
-  const __m256d w = _mm256_sub_pd(sf, _mm256_i32gather_pd(tf.PadStart.data(), index, 8));
-  const __m256d ds = _mm256_sub_pd(sb, sf);
-  __m256d front[4], back[4];
-  for (int c = 0; c < 4; ++c)
-  {
-    const __m256d slope = _mm256_i32gather_pd(tf.PadSlope[c].data(), index, 8);
-    front[c] = _mm256_fmadd_pd(w, slope, _mm256_i32gather_pd(tf.PadValue[c].data(), index, 8));
-    back[c] = _mm256_fmadd_pd(ds, slope, front[c]);
-  }
-  const __m256d da = _mm256_mul_pd(front[3], length), db = _mm256_mul_pd(back[3], length);
-  const __m256d thin = _mm256_and_pd(_mm256_cmp_pd(da, _mm256_set1_pd(0.1), _CMP_LE_OQ),
-    _mm256_cmp_pd(db, _mm256_set1_pd(0.1), _CMP_LE_OQ));
-  const __m256d moderate = _mm256_and_pd(_mm256_cmp_pd(da, _mm256_set1_pd(2.0), _CMP_LE_OQ),
-    _mm256_cmp_pd(db, _mm256_set1_pd(2.0), _CMP_LE_OQ));
-  const __m256d ok = _mm256_and_pd(simple, moderate);
-  const __m256d zeta = Exp4(_mm256_mul_pd(_mm256_set1_pd(-0.5), _mm256_add_pd(da, db)));
-  __m256d psi = Thin4(da, db);
-  if (_mm256_movemask_pd(_mm256_andnot_pd(thin, ok)))
-  {
-    psi = _mm256_blendv_pd(GaussLegendre4(da, db), psi, thin);
-  }
-  const __m256d wf = _mm256_sub_pd(one, psi), wb = _mm256_sub_pd(psi, zeta);
-  for (int c = 0; c < 3; ++c)
-  {
-    out[c] = _mm256_fmadd_pd(front[c], wf, _mm256_mul_pd(back[c], wb));
-  }
-  out[3] = _mm256_sub_pd(one, zeta);
-  return 0xF & ~_mm256_movemask_pd(ok);
+  return _mm256_movemask_ps(fail);
 }
 
 // In passes over the batch, each a short loop whose iterations do not
@@ -264,31 +265,24 @@ TETFLOW_AVX2 int IntegrateSinglePiece4(const TransferFunction& tf, __m128i index
 // fragment; then the general walk for the few left, compacted.
 TETFLOW_AVX2 void IntegrateAVX2(const TransferFunction& tf, FragmentBatch& b)
 {
-  const int n4 = b.Count & ~3;
-  alignas(32) int32_t index[FragmentBatch::Capacity];
-  alignas(32) double simple[FragmentBatch::Capacity];
-  for (int k = 0; k < n4; k += 4)
-  {
-    __m256d settledFront, settledBack;
-    const __m128i inf = Interval4(tf, _mm256_cvtps_pd(_mm_loadu_ps(b.Front + k)), settledFront);
-    const __m128i inb = Interval4(tf, _mm256_cvtps_pd(_mm_loadu_ps(b.Back + k)), settledBack);
-    const __m256d same = _mm256_castsi256_pd(_mm256_cvtepi32_epi64(_mm_cmpeq_epi32(inf, inb)));
-    _mm_store_si128(reinterpret_cast<__m128i*>(index + k), inf);
-    _mm256_store_pd(simple + k, _mm256_and_pd(same, _mm256_and_pd(settledFront, settledBack)));
-  }
+  // Nearly transparent segments make float powers below 2^-126 (a^5 of the
+  // thin series), whose denormal arithmetic costs a hundred cycles each:
+  // flush them to zero (they are far below what a pixel can show).
+  const unsigned csr = _mm_getcsr();
+  _mm_setcsr(csr | 0x8040);  // FTZ and DAZ
+  const int n8 = b.Count & ~7;
   int left[FragmentBatch::Capacity];
   int nleft = 0;
-  for (int k = 0; k < n4; k += 4)
+  for (int k = 0; k < n8; k += 8)
   {
-    __m256d out[4];
-    const int rest = IntegrateSinglePiece4(tf, _mm_load_si128(reinterpret_cast<const __m128i*>(index + k)),
-      _mm256_load_pd(simple + k), _mm256_cvtps_pd(_mm_loadu_ps(b.Front + k)), _mm256_cvtps_pd(_mm_loadu_ps(b.Back + k)),
-      _mm256_cvtps_pd(_mm_loadu_ps(b.Length + k)), out);
+    __m256 out[4];
+    const int rest = IntegrateSinglePiece8(
+      tf, _mm256_loadu_ps(b.Front + k), _mm256_loadu_ps(b.Back + k), _mm256_loadu_ps(b.Length + k), out);
     for (int c = 0; c < 4; ++c)
     {
-      _mm256_storeu_pd(b.Color[c] + k, out[c]);
+      _mm256_storeu_ps(b.Color[c] + k, out[c]);
     }
-    for (int lane = 0; rest && lane < 4; ++lane)
+    for (int lane = 0; rest && lane < 8; ++lane)
     {
       if (rest & (1 << lane))
       {
@@ -296,42 +290,42 @@ TETFLOW_AVX2 void IntegrateAVX2(const TransferFunction& tf, FragmentBatch& b)
       }
     }
   }
-  for (int k = n4; k < b.Count; ++k)
+  for (int k = n8; k < b.Count; ++k)
   {
     left[nleft++] = k;
   }
-  int k = 0;
-  for (; k + 4 <= nleft; k += 4)
+  for (int k = 0; k < nleft; k += 8)
   {
-    const int* f = left + k;
-    __m256d out[4];
-    const int failed = Integrate4(tf, _mm256_setr_pd(b.Front[f[0]], b.Front[f[1]], b.Front[f[2]], b.Front[f[3]]),
-      _mm256_setr_pd(b.Back[f[0]], b.Back[f[1]], b.Back[f[2]], b.Back[f[3]]),
-      _mm256_setr_pd(b.Length[f[0]], b.Length[f[1]], b.Length[f[2]], b.Length[f[3]]), out);
-    alignas(32) double lanes[4][4];
+    // Eight of the rest (the last group padded with its first).
+    alignas(32) int32_t f[8];
+    const int lanes = std::min(8, nleft - k);
+    for (int lane = 0; lane < 8; ++lane)
+    {
+      f[lane] = left[k + (lane < lanes ? lane : 0)];
+    }
+    const __m256i at = _mm256_load_si256(reinterpret_cast<const __m256i*>(f));
+    __m256 out[4];
+    const int failed = Integrate8(tf, _mm256_i32gather_ps(b.Front, at, 4), _mm256_i32gather_ps(b.Back, at, 4),
+      _mm256_i32gather_ps(b.Length, at, 4), out);
+    alignas(32) float result[4][8];
     for (int c = 0; c < 4; ++c)
     {
-      _mm256_store_pd(lanes[c], out[c]);
+      _mm256_store_ps(result[c], out[c]);
     }
-    for (int lane = 0; lane < 4; ++lane)
+    for (int lane = 0; lane < lanes; ++lane)
     {
       if (failed & (1 << lane))
       {
         IntegrateOne(tf, b, f[lane]);
+        continue;
       }
-      else
+      for (int c = 0; c < 4; ++c)
       {
-        for (int c = 0; c < 4; ++c)
-        {
-          b.Color[c][f[lane]] = lanes[c][lane];
-        }
+        b.Color[c][f[lane]] = result[c][lane];
       }
     }
   }
-  for (; k < nleft; ++k)
-  {
-    IntegrateOne(tf, b, left[k]);
-  }
+  _mm_setcsr(csr);
 }
 #endif
 
@@ -379,11 +373,11 @@ void FragmentBatch::Flush(const TransferFunction& tf, float* rgba)
   for (int k = 0; k < this->Count; ++k)
   {
     float* out = rgba + 4 * static_cast<size_t>(this->Pixel[k]);
-    const double remaining = 1.0 - out[3];
-    out[0] = static_cast<float>(out[0] + remaining * this->Color[0][k]);
-    out[1] = static_cast<float>(out[1] + remaining * this->Color[1][k]);
-    out[2] = static_cast<float>(out[2] + remaining * this->Color[2][k]);
-    out[3] = static_cast<float>(std::min(1.0, out[3] + remaining * this->Color[3][k]));
+    const float remaining = 1.0f - out[3];
+    out[0] += remaining * this->Color[0][k];
+    out[1] += remaining * this->Color[1][k];
+    out[2] += remaining * this->Color[2][k];
+    out[3] = std::min(1.0f, out[3] + remaining * this->Color[3][k]);
   }
   this->Count = 0;
 }

@@ -3,13 +3,15 @@
 // Scan conversion appends one fragment per pixel a tetrahedron covers: the
 // pixel, the scalar at the ray's entry and exit, and the segment's length.
 // A segment's own colour and opacity do not depend on what lies in front of
-// or behind it, so a batch integrates all its fragments independently --
-// four at a time in AVX2 (first every fragment within one linear piece of
-// the transfer function, then the rest walked piece by piece), one at a
-// time in the scalar code for pieces deeper than 2 or without AVX2 -- and
+// or behind it, so a batch integrates all its fragments independently and
 // only then composites them into the image, in the order they came (that
-// is the visibility order at every pixel).  The vector and scalar paths
-// compute the same formulas (tetflowRaySegmentIntegral.h).
+// is the visibility order at every pixel).  With AVX2: first every fragment
+// within one linear piece of the transfer function, eight at a time in
+// float; then the rest walked piece by piece, four at a time in double;
+// pieces deeper than 2, and everything without AVX2, one at a time in the
+// scalar code.  All compute the formulas of tetflowRaySegmentIntegral.h;
+// the float one keeps its thin-segment weights (1 - Psi, 1 - zeta) as
+// series of their own, which lose no digits to cancellation.
 
 #ifndef tetflowFragmentBatch_h
 #define tetflowFragmentBatch_h
@@ -30,7 +32,7 @@ struct FragmentBatch
   float Front[Capacity + Slack];   // scalar where the ray enters the segment
   float Back[Capacity + Slack];    // and where it leaves
   float Length[Capacity + Slack];  // model-space length
-  double Color[4][Capacity];  // the integral: premultiplied r, g, b and opacity
+  float Color[4][Capacity];  // the integral: premultiplied r, g, b and opacity
 
   bool Full() const { return this->Count == Capacity; }
   void Add(int32_t pixel, float front, float back, float length)

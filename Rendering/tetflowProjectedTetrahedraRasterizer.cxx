@@ -140,6 +140,7 @@ struct ThreadStats
   vtkIdType Triangles = 0;
   vtkIdType Fragments = 0;
   FragmentBatch Batch;  // this thread's fragments not yet integrated
+  ScanScratch Scratch;
 };
 
 struct TileContext
@@ -203,9 +204,16 @@ int ProjectionClass(const Vec2 q[4])
 // each face's (numerator, denominator) scaled to magnitude 1 (t is their
 // ratio).  False where the view arithmetic overflowed (absurd coordinates).
 bool MakeScanSetup(const PreparedMesh& mesh, vtkIdType tet, const RayFrame& rf, const TetSetup& ts,
-  int x0, int y0, int x1, int y1, ScanSetup& out)
+  const double* screen, bool clipped, int x0, int y0, int x1, int y1, ScanSetup& out)
 {
   const int32_t* v = &mesh.Tets[4 * tet];
+  out.HasSilhouette = !clipped;
+  for (int k = 0; k < 4; ++k)
+  {
+    out.Q[k][0] = screen[2 * v[k]];
+    out.Q[k][1] = screen[2 * v[k] + 1];
+    out.HasSilhouette = out.HasSilhouette && std::abs(out.Q[k][0]) < 1e9 && std::abs(out.Q[k][1]) < 1e9;
+  }
   const double ic = 0.5 * (x0 + x1), jc = 0.5 * (y0 + y1);
   double od = 0.0, dd = 0.0;
   for (int d = 0; d < 3; ++d)
@@ -282,16 +290,34 @@ struct TileWorker
       const int x0 = tx * ctx.TileSize, y0 = ty * ctx.TileSize;
       const int x1 = std::min(ctx.Width, x0 + ctx.TileSize) - 1;
       const int y1 = std::min(ctx.Height, y0 + ctx.TileSize) - 1;
-      for (int32_t item = ctx.TileStart[tile]; item < ctx.TileStart[tile + 1]; ++item)
+      const int32_t first = ctx.TileStart[tile], last = ctx.TileStart[tile + 1];
+      for (int32_t item = first; item < last; ++item)
       {
+        // The items are in visibility order, scattered over the mesh's
+        // arrays: fetch ahead, the connectivity first, then the vertices.
+        if (item + 16 < last)
+        {
+          const int32_t ahead = ctx.TileItems[item + 16];
+          __builtin_prefetch(&ctx.Mesh->Tets[4 * ahead]);
+          __builtin_prefetch(&ctx.PixelBox[4 * ahead]);
+        }
+        if (item + 8 < last)
+        {
+          const int32_t* w = &ctx.Mesh->Tets[4 * ctx.TileItems[item + 8]];
+          for (int k = 0; k < 4; ++k)
+          {
+            __builtin_prefetch(&ctx.Mesh->Points[3 * w[k]]);
+            __builtin_prefetch(&ctx.Screen[2 * w[k]]);
+          }
+        }
         const int32_t tet = ctx.TileItems[item];
         const int32_t* box = &ctx.PixelBox[4 * tet];
         // Steps III-VI over the tetrahedron's pixels within this tile.
         SetupTet(*ctx.Mesh, tet, *ctx.Frame, ts);
-        if (MakeScanSetup(*ctx.Mesh, tet, *ctx.Frame, ts, std::max(x0, box[0]), std::max(y0, box[1]),
-              std::min(x1, box[2]), std::min(y1, box[3]), scan))
+        if (MakeScanSetup(*ctx.Mesh, tet, *ctx.Frame, ts, ctx.Screen, ctx.Clipped[tet] != 0,
+              std::max(x0, box[0]), std::max(y0, box[1]), std::min(x1, box[2]), std::min(y1, box[3]), scan))
         {
-          st.Fragments += ScanConvert(scan, ctx.Target, st.Batch);
+          st.Fragments += ScanConvert(scan, ctx.Target, st.Scratch, st.Batch);
         }
         if (box[0] / ctx.TileSize != tx || box[1] / ctx.TileSize != ty)
         {

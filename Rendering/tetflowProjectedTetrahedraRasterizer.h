@@ -64,7 +64,7 @@ public:
     vtkCamera* camera, vtkMatrix4x4* modelToWorld, int width, int height, const float* depth,
     float* rgba, FrameStatistics& stats, std::string& error, const double* clipBox = nullptr);
 
-  int TileSize = 32;
+  int TileSize = 64;
   /** Called on the calling thread between stages, with the fraction done. */
   std::function<void(double)> Progress;
 

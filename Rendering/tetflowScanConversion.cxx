@@ -1,6 +1,7 @@
 #include "tetflowScanConversion.h"
 #include "tetflowFragmentBatch.h"
 
+#include <algorithm>
 #include <cmath>
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
@@ -15,61 +16,127 @@ namespace
 {
 constexpr float Opaque = 0.9999999f;
 
-void ScanScalar(const ScanSetup& p, const ScanTarget& target, FragmentBatch& batch, int64_t& count)
+// The pixels to test, row by row: within the rectangle and, where the
+// projection is known, within its convex hull, whose intersection with a
+// row is spanned by the crossings of the six vertex-to-vertex segments
+// (the hull's edges are among them, and every crossing lies in the hull).
+// Both kernels test the same list, so they find the same fragments (the
+// AVX2 kernel inlines this function to compile it with its own
+// instructions; the arithmetic is the same).
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((always_inline))
+#endif
+inline int CandidatePixels(const ScanSetup& p, int width, ScanScratch& scratch)
 {
-  for (int j = p.Y0; j <= p.Y1; ++j)
+  const int rows = p.Y1 - p.Y0 + 1, columns = p.X1 - p.X0 + 1;
+  const size_t room = static_cast<size_t>(rows) * columns + 8;
+  if (scratch.Pixel.size() < room)
   {
-    const float dj = static_cast<float>(j - p.Y0);
-    float rowNum[4], rowDen[4];
+    scratch.DI.resize(room);
+    scratch.DJ.resize(room);
+    scratch.Pixel.resize(room);
+  }
+  scratch.XMin.assign(rows, p.HasSilhouette ? INFINITY : static_cast<double>(p.X0));
+  scratch.XMax.assign(rows, p.HasSilhouette ? -INFINITY : static_cast<double>(p.X1));
+  if (p.HasSilhouette)
+  {
+    for (int a = 0; a < 4; ++a)
+    {
+      for (int b = a + 1; b < 4; ++b)
+      {
+        const bool flip = p.Q[b][1] < p.Q[a][1];
+        const double* u = p.Q[flip ? b : a];
+        const double* v = p.Q[flip ? a : b];
+        const int r0 = std::max(p.Y0, static_cast<int>(std::ceil(u[1]))) - p.Y0;
+        const int r1 = std::min(p.Y1, static_cast<int>(std::floor(v[1]))) - p.Y0;
+        if (r0 > r1)
+        {
+          continue;
+        }
+        if (u[1] == v[1])
+        {
+          // A horizontal segment on row r0 (== r1).
+          scratch.XMin[r0] = std::min({ scratch.XMin[r0], u[0], v[0] });
+          scratch.XMax[r0] = std::max({ scratch.XMax[r0], u[0], v[0] });
+          continue;
+        }
+        const double slope = (v[0] - u[0]) / (v[1] - u[1]);
+        for (int r = r0; r <= r1; ++r)
+        {
+          const double x = u[0] + ((p.Y0 + r) - u[1]) * slope;
+          scratch.XMin[r] = std::min(scratch.XMin[r], x);
+          scratch.XMax[r] = std::max(scratch.XMax[r], x);
+        }
+      }
+    }
+  }
+  int n = 0;
+  for (int r = 0; r < rows; ++r)
+  {
+    if (!(scratch.XMin[r] <= scratch.XMax[r]))
+    {
+      continue;
+    }
+    const int i0 = std::max(p.X0, static_cast<int>(std::ceil(scratch.XMin[r])));
+    const int i1 = std::min(p.X1, static_cast<int>(std::floor(scratch.XMax[r])));
+    const int32_t row = (p.Y0 + r) * width;
+    const float dj = static_cast<float>(r);
+    for (int i = i0; i <= i1; ++i, ++n)
+    {
+      scratch.DI[n] = static_cast<float>(i - p.X0);
+      scratch.DJ[n] = dj;
+      scratch.Pixel[n] = row + i;
+    }
+  }
+  return n;
+}
+
+void ScanScalar(const ScanSetup& p, const ScanTarget& target, const ScanScratch& scratch, int n,
+  FragmentBatch& batch, int64_t& count)
+{
+  for (int k = 0; k < n; ++k)
+  {
+    const float di = scratch.DI[k], dj = scratch.DJ[k];
+    const int32_t pix = scratch.Pixel[k];
+    float lo = (target.MinT ? target.MinT[pix] : 0.0f) - p.TRef;
+    float hi = (target.MaxT ? target.MaxT[pix] : 1.0f) - p.TRef;
+    bool empty = false;
     for (int m = 0; m < 4; ++m)
     {
-      rowNum[m] = p.Num[m][0] + p.Num[m][2] * dj;
-      rowDen[m] = p.Den[m][0] + p.Den[m][2] * dj;
+      const float num = (p.Num[m][0] + p.Num[m][2] * dj) + p.Num[m][1] * di;
+      const float den = (p.Den[m][0] + p.Den[m][2] * dj) + p.Den[m][1] * di;
+      const float t = num / den;
+      if (den > 0.0f)
+      {
+        hi = t < hi ? t : hi;
+      }
+      else if (den < 0.0f)
+      {
+        lo = t > lo ? t : lo;
+      }
+      else
+      {
+        empty = empty || num < 0.0f;
+      }
     }
-    const float rowS = p.S[0] + p.S[2] * dj, rowT = p.T[0] + p.T[2] * dj;
-    for (int i = p.X0; i <= p.X1; ++i)
+    if (empty || !(hi > lo) || target.RGBA[4 * static_cast<size_t>(pix) + 3] >= Opaque)
     {
-      const float di = static_cast<float>(i - p.X0);
-      const int32_t pix = j * target.Width + i;
-      float lo = (target.MinT ? target.MinT[pix] : 0.0f) - p.TRef;
-      float hi = (target.MaxT ? target.MaxT[pix] : 1.0f) - p.TRef;
-      bool empty = false;
-      for (int m = 0; m < 4; ++m)
-      {
-        const float num = rowNum[m] + p.Num[m][1] * di;
-        const float den = rowDen[m] + p.Den[m][1] * di;
-        const float t = num / den;
-        if (den > 0.0f)
-        {
-          hi = t < hi ? t : hi;
-        }
-        else if (den < 0.0f)
-        {
-          lo = t > lo ? t : lo;
-        }
-        else
-        {
-          empty = empty || num < 0.0f;
-        }
-      }
-      if (empty || !(hi > lo) || target.RGBA[4 * static_cast<size_t>(pix) + 3] >= Opaque)
-      {
-        continue;
-      }
-      const float s = rowS + p.S[1] * di, ds = rowT + p.T[1] * di;
-      const float front = s + lo * ds, back = s + hi * ds;
-      const float length = (hi - lo) * target.RayLength[pix];
-      if (!std::isfinite(front) || !std::isfinite(back) || !std::isfinite(length))
-      {
-        continue;  // overflowed view arithmetic (absurd coordinates): no fragment
-      }
-      if (batch.Count > FragmentBatch::Capacity - 8)
-      {
-        batch.Flush(*target.TF, target.RGBA);
-      }
-      batch.Add(pix, front, back, length);
-      ++count;
+      continue;
     }
+    const float s = (p.S[0] + p.S[2] * dj) + p.S[1] * di;
+    const float ds = (p.T[0] + p.T[2] * dj) + p.T[1] * di;
+    const float front = s + lo * ds, back = s + hi * ds;
+    const float length = (hi - lo) * target.RayLength[pix];
+    if (!std::isfinite(front) || !std::isfinite(back) || !std::isfinite(length))
+    {
+      continue;  // overflowed view arithmetic (absurd coordinates): no fragment
+    }
+    if (batch.Count > FragmentBatch::Capacity - 8)
+    {
+      batch.Flush(*target.TF, target.RGBA);
+    }
+    batch.Add(pix, front, back, length);
+    ++count;
   }
 }
 
@@ -99,122 +166,89 @@ struct CompressTable
 };
 const CompressTable Compress;
 
-TETFLOW_AVX2 void ScanAVX2(const ScanSetup& p, const ScanTarget& target, FragmentBatch& batch, int64_t& count)
+TETFLOW_AVX2 inline __m256 Affine8(const float* f, __m256 di, __m256 dj)
 {
+  return _mm256_add_ps(
+    _mm256_add_ps(_mm256_set1_ps(f[0]), _mm256_mul_ps(_mm256_set1_ps(f[2]), dj)),
+    _mm256_mul_ps(_mm256_set1_ps(f[1]), di));
+}
+
+TETFLOW_AVX2 void ScanAVX2(const ScanSetup& p, const ScanTarget& target, ScanScratch& scratch,
+  FragmentBatch& batch, int64_t& count)
+{
+  const int n = CandidatePixels(p, target.Width, scratch);
   const __m256 zero = _mm256_setzero_ps();
-  const __m256 laneOffsets = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7);
   const __m256i laneIndex = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   const __m256 tref = _mm256_set1_ps(p.TRef);
   const __m256 absMask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
   const __m256 infinity = _mm256_set1_ps(INFINITY);
   const __m256 opaque = _mm256_set1_ps(Opaque);
-  const int width = p.X1 - p.X0 + 1;
-  for (int j = p.Y0; j <= p.Y1; ++j)
+  for (int k = 0; k < n; k += 8)
   {
-    const float dj = static_cast<float>(j - p.Y0);
-    __m256 rowNum[4], rowDen[4], stepNum[4], stepDen[4];
+    const __m256 inList = _mm256_castsi256_ps(_mm256_cmpgt_epi32(_mm256_set1_epi32(n - k), laneIndex));
+    const __m256 di = _mm256_loadu_ps(scratch.DI.data() + k);
+    const __m256 dj = _mm256_loadu_ps(scratch.DJ.data() + k);
+    const __m256i pix = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(scratch.Pixel.data() + k));
+    __m256 lo = target.MinT ? _mm256_mask_i32gather_ps(zero, target.MinT, pix, inList, 4) : zero;
+    __m256 hi = target.MaxT ? _mm256_mask_i32gather_ps(zero, target.MaxT, pix, inList, 4)
+                            : _mm256_set1_ps(1.0f);
+    lo = _mm256_sub_ps(lo, tref);
+    hi = _mm256_sub_ps(hi, tref);
+    __m256 empty = zero;
     for (int m = 0; m < 4; ++m)
     {
-      rowNum[m] = _mm256_set1_ps(p.Num[m][0] + p.Num[m][2] * dj);
-      rowDen[m] = _mm256_set1_ps(p.Den[m][0] + p.Den[m][2] * dj);
-      stepNum[m] = _mm256_set1_ps(p.Num[m][1]);
-      stepDen[m] = _mm256_set1_ps(p.Den[m][1]);
+      const __m256 num = Affine8(p.Num[m], di, dj);
+      const __m256 den = Affine8(p.Den[m], di, dj);
+      const __m256 t = _mm256_div_ps(num, den);
+      hi = _mm256_blendv_ps(hi, _mm256_min_ps(t, hi), _mm256_cmp_ps(den, zero, _CMP_GT_OQ));
+      lo = _mm256_blendv_ps(lo, _mm256_max_ps(t, lo), _mm256_cmp_ps(den, zero, _CMP_LT_OQ));
+      empty = _mm256_or_ps(empty,
+        _mm256_and_ps(_mm256_cmp_ps(den, zero, _CMP_EQ_OQ), _mm256_cmp_ps(num, zero, _CMP_LT_OQ)));
     }
-    const __m256 rowS = _mm256_set1_ps(p.S[0] + p.S[2] * dj), rowT = _mm256_set1_ps(p.T[0] + p.T[2] * dj);
-    const __m256 stepS = _mm256_set1_ps(p.S[1]), stepT = _mm256_set1_ps(p.T[1]);
-    const int32_t rowPixel = j * target.Width + p.X0;
-    for (int block = 0; block < width; block += 8)
+    __m256 valid = _mm256_and_ps(inList, _mm256_andnot_ps(empty, _mm256_cmp_ps(hi, lo, _CMP_GT_OQ)));
+    const __m256 alpha = _mm256_mask_i32gather_ps(zero, target.RGBA + 3, _mm256_slli_epi32(pix, 2), valid, 4);
+    valid = _mm256_and_ps(valid, _mm256_cmp_ps(alpha, opaque, _CMP_LT_OQ));
+    const __m256 s = Affine8(p.S, di, dj);
+    const __m256 ds = Affine8(p.T, di, dj);
+    const __m256 front = _mm256_add_ps(s, _mm256_mul_ps(lo, ds));
+    const __m256 back = _mm256_add_ps(s, _mm256_mul_ps(hi, ds));
+    const __m256 rayLength = _mm256_mask_i32gather_ps(zero, target.RayLength, pix, valid, 4);
+    const __m256 length = _mm256_mul_ps(_mm256_sub_ps(hi, lo), rayLength);
+    // Overflowed view arithmetic (absurd coordinates): no fragment.
+    valid = _mm256_and_ps(valid, _mm256_cmp_ps(_mm256_and_ps(front, absMask), infinity, _CMP_LT_OQ));
+    valid = _mm256_and_ps(valid, _mm256_cmp_ps(_mm256_and_ps(back, absMask), infinity, _CMP_LT_OQ));
+    valid = _mm256_and_ps(valid, _mm256_cmp_ps(length, infinity, _CMP_LT_OQ));
+    const int mask = _mm256_movemask_ps(valid);
+    if (batch.Count > FragmentBatch::Capacity - 8)
     {
-      const int lanes = width - block < 8 ? width - block : 8;
-      const __m256i inRect = _mm256_cmpgt_epi32(_mm256_set1_epi32(lanes), laneIndex);
-      const __m256i pix = _mm256_add_epi32(_mm256_set1_epi32(rowPixel + block), laneIndex);
-      const __m256 di = _mm256_add_ps(_mm256_set1_ps(static_cast<float>(block)), laneOffsets);
-      __m256 lo, hi;
-      if (target.MinT)
-      {
-        lo = _mm256_mask_i32gather_ps(zero, target.MinT, pix, _mm256_castsi256_ps(inRect), 4);
-        lo = _mm256_sub_ps(lo, tref);
-      }
-      else
-      {
-        lo = _mm256_sub_ps(zero, tref);
-      }
-      if (target.MaxT)
-      {
-        hi = _mm256_mask_i32gather_ps(zero, target.MaxT, pix, _mm256_castsi256_ps(inRect), 4);
-        hi = _mm256_sub_ps(hi, tref);
-      }
-      else
-      {
-        hi = _mm256_sub_ps(_mm256_set1_ps(1.0f), tref);
-      }
-      __m256 empty = zero;
-      for (int m = 0; m < 4; ++m)
-      {
-        const __m256 num = _mm256_add_ps(rowNum[m], _mm256_mul_ps(stepNum[m], di));
-        const __m256 den = _mm256_add_ps(rowDen[m], _mm256_mul_ps(stepDen[m], di));
-        const __m256 t = _mm256_div_ps(num, den);
-        const __m256 exits = _mm256_cmp_ps(den, zero, _CMP_GT_OQ);
-        const __m256 enters = _mm256_cmp_ps(den, zero, _CMP_LT_OQ);
-        hi = _mm256_blendv_ps(hi, _mm256_min_ps(t, hi), exits);
-        lo = _mm256_blendv_ps(lo, _mm256_max_ps(t, lo), enters);
-        empty = _mm256_or_ps(empty,
-          _mm256_and_ps(_mm256_cmp_ps(den, zero, _CMP_EQ_OQ), _mm256_cmp_ps(num, zero, _CMP_LT_OQ)));
-      }
-      __m256 valid = _mm256_andnot_ps(empty, _mm256_cmp_ps(hi, lo, _CMP_GT_OQ));
-      valid = _mm256_and_ps(valid, _mm256_castsi256_ps(inRect));
-      if (!_mm256_movemask_ps(valid))
-      {
-        continue;
-      }
-      const __m256 alpha = _mm256_mask_i32gather_ps(
-        zero, target.RGBA + 3, _mm256_slli_epi32(pix, 2), valid, 4);
-      valid = _mm256_and_ps(valid, _mm256_cmp_ps(alpha, opaque, _CMP_LT_OQ));
-      const __m256 s = _mm256_add_ps(rowS, _mm256_mul_ps(stepS, di));
-      const __m256 ds = _mm256_add_ps(rowT, _mm256_mul_ps(stepT, di));
-      const __m256 front = _mm256_add_ps(s, _mm256_mul_ps(lo, ds));
-      const __m256 back = _mm256_add_ps(s, _mm256_mul_ps(hi, ds));
-      const __m256 rayLength = _mm256_mask_i32gather_ps(zero, target.RayLength, pix, valid, 4);
-      const __m256 length = _mm256_mul_ps(_mm256_sub_ps(hi, lo), rayLength);
-      // Overflowed view arithmetic (absurd coordinates): no fragment.
-      valid = _mm256_and_ps(valid, _mm256_cmp_ps(_mm256_and_ps(front, absMask), infinity, _CMP_LT_OQ));
-      valid = _mm256_and_ps(valid, _mm256_cmp_ps(_mm256_and_ps(back, absMask), infinity, _CMP_LT_OQ));
-      valid = _mm256_and_ps(valid, _mm256_cmp_ps(length, infinity, _CMP_LT_OQ));
-      const int mask = _mm256_movemask_ps(valid);
-      if (!mask)
-      {
-        continue;
-      }
-      if (batch.Count > FragmentBatch::Capacity - 8)
-      {
-        batch.Flush(*target.TF, target.RGBA);
-      }
-      const __m256i order = _mm256_load_si256(reinterpret_cast<const __m256i*>(Compress.Lanes[mask]));
-      const int at = batch.Count;
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(batch.Pixel + at), _mm256_permutevar8x32_epi32(pix, order));
-      _mm256_storeu_ps(batch.Front + at, _mm256_permutevar8x32_ps(front, order));
-      _mm256_storeu_ps(batch.Back + at, _mm256_permutevar8x32_ps(back, order));
-      _mm256_storeu_ps(batch.Length + at, _mm256_permutevar8x32_ps(length, order));
-      const int n = __builtin_popcount(static_cast<unsigned>(mask));
-      batch.Count = at + n;
-      count += n;
+      batch.Flush(*target.TF, target.RGBA);
     }
+    const __m256i order = _mm256_load_si256(reinterpret_cast<const __m256i*>(Compress.Lanes[mask]));
+    const int at = batch.Count;
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(batch.Pixel + at), _mm256_permutevar8x32_epi32(pix, order));
+    _mm256_storeu_ps(batch.Front + at, _mm256_permutevar8x32_ps(front, order));
+    _mm256_storeu_ps(batch.Back + at, _mm256_permutevar8x32_ps(back, order));
+    _mm256_storeu_ps(batch.Length + at, _mm256_permutevar8x32_ps(length, order));
+    const int found = __builtin_popcount(static_cast<unsigned>(mask));
+    batch.Count = at + found;
+    count += found;
   }
 }
 #endif
 }
 
-int64_t ScanConvert(const ScanSetup& setup, const ScanTarget& target, FragmentBatch& batch)
+int64_t ScanConvert(
+  const ScanSetup& setup, const ScanTarget& target, ScanScratch& scratch, FragmentBatch& batch)
 {
   int64_t count = 0;
 #ifdef TETFLOW_AVX2_PATH
   if (FragmentBatchUsesAVX2())
   {
-    ScanAVX2(setup, target, batch, count);
+    ScanAVX2(setup, target, scratch, batch, count);
     return count;
   }
 #endif
-  ScanScalar(setup, target, batch, count);
+  ScanScalar(setup, target, scratch, CandidatePixels(setup, target.Width, scratch), batch, count);
   return count;
 }
 }

@@ -15,12 +15,15 @@
 // shared edge or vertex adds nothing twice, and the tetrahedra that share
 // a face meet at the same t (up to rounding) on either side of it.
 //
-// The per-pixel arithmetic is in float, relative to the rectangle's corner
+// The pixels tested are those of each row within the convex hull of the
+// four vertices' projections (the silhouette), packed into one list, so
+// that the vector kernel's lanes are nearly all pixels the tetrahedron
+// covers.  The per-pixel arithmetic is in float, relative to the rectangle's corner
 // and to a ray parameter TRef at the tetrahedron (the setup, in double,
 // subtracts TRef n.d from each numerator): every quantity is then of the
 // tetrahedron's own size, so float keeps ~7 digits of the segment's length
-// even far from the camera.  The AVX2 kernel does eight pixels of a row at
-// once and writes the fragments it finds packed into the batch; the scalar
+// even far from the camera.  The AVX2 kernel does eight pixels of the list
+// at once and writes the fragments it finds packed into the batch; the scalar
 // kernel does the same operations in the same order (no fused
 // multiply-adds, exact division), so both find the same fragments.
 
@@ -28,6 +31,7 @@
 #define tetflowScanConversion_h
 
 #include <cstdint>
+#include <vector>
 
 namespace tetflow
 {
@@ -44,6 +48,19 @@ struct ScanSetup
   float S[3];       // the scalar at t = TRef along the ray
   float T[3];       // its change per unit t
   float TRef;
+  /** The vertices' projections (pixel units), whose convex hull bounds
+   *  the pixels to test; without it (a tetrahedron crossing the near
+   *  plane) every pixel of the rectangle is tested. */
+  double Q[4][2];
+  bool HasSilhouette;
+};
+
+/** Per-thread room for one rectangle's candidate pixels. */
+struct ScanScratch
+{
+  std::vector<float> DI, DJ;  // offsets from the rectangle's corner
+  std::vector<int32_t> Pixel;
+  std::vector<double> XMin, XMax;  // per row, the silhouette's extent
 };
 
 /** The image and its per-pixel ray data, shared by all tetrahedra. */
@@ -60,7 +77,8 @@ struct ScanTarget
 /** Appends a fragment (pixel, scalar at entry and exit, length) to batch
  *  for every pixel of the rectangle whose ray passes through the
  *  tetrahedron, in row order; returns how many. */
-int64_t ScanConvert(const ScanSetup& setup, const ScanTarget& target, FragmentBatch& batch);
+int64_t ScanConvert(
+  const ScanSetup& setup, const ScanTarget& target, ScanScratch& scratch, FragmentBatch& batch);
 }
 
 #endif

@@ -211,6 +211,18 @@ void TransferFunction::Build(vtkVolumeProperty* property, const double range[2])
     this->BucketSecondNode[b] =
       first + 1 <= n ? this->PadNext[first + 1] : std::numeric_limits<double>::infinity();
   }
+  auto toFloat = [](const std::vector<double>& in, std::vector<float>& out) {
+    out.assign(in.begin(), in.end());
+  };
+  toFloat(this->PadStart, this->PadStartF);
+  toFloat(this->PadNext, this->PadNextF);
+  toFloat(this->BucketNode, this->BucketNodeF);
+  toFloat(this->BucketSecondNode, this->BucketSecondNodeF);
+  for (int c = 0; c < 4; ++c)
+  {
+    toFloat(this->PadValue[c], this->PadValueF[c]);
+    toFloat(this->PadSlope[c], this->PadSlopeF[c]);
+  }
 }
 
 

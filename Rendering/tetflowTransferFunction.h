@@ -47,6 +47,9 @@ struct TransferFunction
   // BucketFirst + (s >= BucketNode) if s < BucketSecondNode.
   std::vector<int32_t> BucketFirst;
   std::vector<double> BucketNode, BucketSecondNode;
+  // The same in float, for the 8-lane integrals (their lookups are checked
+  // against PadStartF, and any lane in doubt takes the scalar double path).
+  std::vector<float> PadStartF, PadNextF, PadValueF[4], PadSlopeF[4], BucketNodeF, BucketSecondNodeF;
 
   /** Samples component 0 of the property over [range[0], range[1]]. */
   void Build(vtkVolumeProperty* property, const double range[2]);
