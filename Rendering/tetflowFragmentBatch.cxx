@@ -51,6 +51,31 @@ TETFLOW_AVX2 inline __m256 cf(float v)
   return _mm256_set1_ps(v);
 }
 
+// The transfer function's float tables as plain pointers, read once a
+// flush (through the vectors the compiler would reload them after every
+// store, not knowing that the batch does not alias them).
+struct FloatTables
+{
+  const int32_t* First;
+  const float *Node, *Start, *Next, *Value[4], *Slope[4];
+  float Origin, Scale, LastBucket;
+  explicit FloatTables(const TransferFunction& tf)
+    : First(tf.BucketFirst.data())
+    , Node(tf.BucketNodeF.data())
+    , Start(tf.PadStartF.data())
+    , Next(tf.PadNextF.data())
+    , Origin(static_cast<float>(tf.X[0]))
+    , Scale(static_cast<float>(tf.BucketScale))
+    , LastBucket(static_cast<float>(tf.Bucket.size() - 1))
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      this->Value[c] = tf.PadValueF[c].data();
+      this->Slope[c] = tf.PadSlopeF[c].data();
+    }
+  }
+};
+
 // Thin segments (a, b <= 0.1): 1 - Psi = sum_n (-1)^(n+1)/n! int_0^1 g^n,
 // g = a u + k u^2 (the series of ThinMeanTransmittance without its leading
 // 1), and 1 - zeta = 1 - e^-m, m = (a + b)/2, to m^6 (remainder < 3e-11 m).
@@ -103,22 +128,25 @@ TETFLOW_AVX2 inline __m256 GaussLegendre8(__m256 a, __m256 b)
   return _mm256_mul_ps(cf(0.5f), sum);
 }
 
-// The padded interval of each lane's scalar (as Interval4), and `settled`
-// only where the float lookup is certain: below the bucket's second node
-// and at or past the interval's start (or below the first node).
-TETFLOW_AVX2 inline __m256i Interval8(const TransferFunction& tf, __m256 s, __m256& settled, __m256& start)
+// The padded interval of each lane's scalar: the bucket's first interval,
+// one up if the scalar is past the node that ends it (a bucket holds at
+// most one node unless the nodes are closer than 2^-16 of the range).
+// `settled` only where the float lookup is certain: the scalar lies in the
+// interval found, [start, next) (below the first node, < next).
+TETFLOW_AVX2 inline __m256i Interval8(
+  const FloatTables& tf, __m256 s, __m256& settled, __m256& start, __m256& next)
 {
-  __m256 u = _mm256_mul_ps(_mm256_sub_ps(s, cf(static_cast<float>(tf.X[0]))), cf(static_cast<float>(tf.BucketScale)));
+  __m256 u = _mm256_mul_ps(_mm256_sub_ps(s, cf(tf.Origin)), cf(tf.Scale));
   u = _mm256_max_ps(u, cf(-1.0f));  // (a NaN becomes -1)
-  u = _mm256_min_ps(u, cf(static_cast<float>(tf.Bucket.size() - 1)));
+  u = _mm256_min_ps(u, cf(tf.LastBucket));
   const __m256i bucket = _mm256_cvttps_epi32(_mm256_add_ps(_mm256_floor_ps(u), cf(1.0f)));
-  const __m256i first = _mm256_i32gather_epi32(tf.BucketFirst.data(), bucket, 4);
-  const __m256 node = _mm256_i32gather_ps(tf.BucketNodeF.data(), bucket, 4);
-  const __m256 second = _mm256_i32gather_ps(tf.BucketSecondNodeF.data(), bucket, 4);
+  const __m256i first = _mm256_i32gather_epi32(tf.First, bucket, 4);
+  const __m256 node = _mm256_i32gather_ps(tf.Node, bucket, 4);
   const __m256i index = _mm256_sub_epi32(first, _mm256_castps_si256(_mm256_cmp_ps(s, node, _CMP_GE_OQ)));
-  start = _mm256_i32gather_ps(tf.PadStartF.data(), index, 4);
+  start = _mm256_i32gather_ps(tf.Start, index, 4);
+  next = _mm256_i32gather_ps(tf.Next, index, 4);
   const __m256 belowAll = _mm256_castsi256_ps(_mm256_cmpeq_epi32(index, _mm256_setzero_si256()));
-  settled = _mm256_and_ps(_mm256_cmp_ps(s, second, _CMP_LT_OQ),
+  settled = _mm256_and_ps(_mm256_cmp_ps(s, next, _CMP_LT_OQ),
     _mm256_or_ps(belowAll, _mm256_cmp_ps(s, start, _CMP_GE_OQ)));
   return index;
 }
@@ -126,20 +154,21 @@ TETFLOW_AVX2 inline __m256i Interval8(const TransferFunction& tf, __m256 s, __m2
 // Eight fragments, each within one linear piece (the common case).  Returns
 // the lanes that are not (several pieces, a doubtful lookup, or deeper than
 // 2): those are left to the double walk.
-TETFLOW_AVX2 int IntegrateSinglePiece8(const TransferFunction& tf, __m256 sf, __m256 sb, __m256 length, __m256 out[4])
+TETFLOW_AVX2 int IntegrateSinglePiece8(const FloatTables& tf, __m256 sf, __m256 sb, __m256 length, __m256 out[4])
 {
-  __m256 settledFront, settledBack, start, startBack;
-  const __m256i index = Interval8(tf, sf, settledFront, start);
-  const __m256i indexBack = Interval8(tf, sb, settledBack, startBack);
-  const __m256 simple = _mm256_and_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(index, indexBack)),
-    _mm256_and_ps(settledFront, settledBack));
+  __m256 settled, start, next;
+  const __m256i index = Interval8(tf, sf, settled, start, next);
+  // The back in the front's interval too.
+  const __m256 belowAll = _mm256_castsi256_ps(_mm256_cmpeq_epi32(index, _mm256_setzero_si256()));
+  const __m256 simple = _mm256_and_ps(_mm256_and_ps(settled, _mm256_cmp_ps(sb, next, _CMP_LT_OQ)),
+    _mm256_or_ps(belowAll, _mm256_cmp_ps(sb, start, _CMP_GE_OQ)));
   const __m256 w = _mm256_sub_ps(sf, start);
   const __m256 ds = _mm256_sub_ps(sb, sf);
   __m256 front[4], back[4];
   for (int c = 0; c < 4; ++c)
   {
-    const __m256 slope = _mm256_i32gather_ps(tf.PadSlopeF[c].data(), index, 4);
-    front[c] = _mm256_fmadd_ps(w, slope, _mm256_i32gather_ps(tf.PadValueF[c].data(), index, 4));
+    const __m256 slope = _mm256_i32gather_ps(tf.Slope[c], index, 4);
+    front[c] = _mm256_fmadd_ps(w, slope, _mm256_i32gather_ps(tf.Value[c], index, 4));
     back[c] = _mm256_fmadd_ps(ds, slope, front[c]);
   }
   const __m256 da = _mm256_mul_ps(front[3], length), db = _mm256_mul_ps(back[3], length);
@@ -169,19 +198,19 @@ TETFLOW_AVX2 int IntegrateSinglePiece8(const TransferFunction& tf, __m256 sf, __
 // and composited front to back within its fragment.  Returns the lanes
 // left to the scalar code: a piece deeper than 2 (outside the series and
 // the Gauss-Legendre rule), or a float lookup in doubt.
-TETFLOW_AVX2 int Integrate8(const TransferFunction& tf, __m256 sf, __m256 sb, __m256 length, __m256 acc[4])
+TETFLOW_AVX2 int Integrate8(const FloatTables& tf, __m256 sf, __m256 sb, __m256 length, __m256 acc[4])
 {
   const __m256 one = cf(1.0f), zero = _mm256_setzero_ps();
   const __m256 ds = _mm256_sub_ps(sb, sf);
   const __m256 up = _mm256_cmp_ps(ds, zero, _CMP_GT_OQ), down = _mm256_cmp_ps(ds, zero, _CMP_LT_OQ);
-  __m256 settled, start;
-  __m256i index = Interval8(tf, sf, settled, start);
+  __m256 settled, start, above;
+  __m256i index = Interval8(tf, sf, settled, start, above);
   // This interval: its start, start value and slope.
   __m256 base[4], slope[4], value[4], next[4];
   for (int c = 0; c < 4; ++c)
   {
-    base[c] = _mm256_i32gather_ps(tf.PadValueF[c].data(), index, 4);
-    slope[c] = _mm256_i32gather_ps(tf.PadSlopeF[c].data(), index, 4);
+    base[c] = _mm256_i32gather_ps(tf.Value[c], index, 4);
+    slope[c] = _mm256_i32gather_ps(tf.Slope[c], index, 4);
     value[c] = _mm256_fmadd_ps(_mm256_sub_ps(sf, start), slope[c], base[c]);
     acc[c] = zero;
   }
@@ -191,7 +220,6 @@ TETFLOW_AVX2 int Integrate8(const TransferFunction& tf, __m256 sf, __m256 sb, __
   for (;;)
   {
     // The node that ends this piece in the ray's direction, if before sb.
-    const __m256 above = _mm256_i32gather_ps(tf.PadNextF.data(), index, 4);
     const __m256 crossUp = _mm256_and_ps(up, _mm256_cmp_ps(sb, above, _CMP_GT_OQ));
     const __m256 notFirst = _mm256_castsi256_ps(_mm256_cmpgt_epi32(index, _mm256_setzero_si256()));
     const __m256 crossDown = _mm256_and_ps(_mm256_and_ps(down, notFirst), _mm256_cmp_ps(sb, start, _CMP_LT_OQ));
@@ -214,7 +242,7 @@ TETFLOW_AVX2 int Integrate8(const TransferFunction& tf, __m256 sf, __m256 sb, __
       const __m256i atNode = _mm256_max_epi32(index, nextIndex);
       for (int c = 0; c < 4; ++c)
       {
-        next[c] = _mm256_blendv_ps(next[c], _mm256_i32gather_ps(tf.PadValueF[c].data(), atNode, 4), cross);
+        next[c] = _mm256_blendv_ps(next[c], _mm256_i32gather_ps(tf.Value[c], atNode, 4), cross);
       }
     }
     const __m256 piece = _mm256_mul_ps(length, _mm256_sub_ps(u1, u0));
@@ -251,10 +279,11 @@ TETFLOW_AVX2 int Integrate8(const TransferFunction& tf, __m256 sf, __m256 sb, __
     for (int c = 0; c < 4; ++c)
     {
       value[c] = next[c];
-      base[c] = _mm256_i32gather_ps(tf.PadValueF[c].data(), index, 4);
-      slope[c] = _mm256_i32gather_ps(tf.PadSlopeF[c].data(), index, 4);
+      base[c] = _mm256_i32gather_ps(tf.Value[c], index, 4);
+      slope[c] = _mm256_i32gather_ps(tf.Slope[c], index, 4);
     }
-    start = _mm256_i32gather_ps(tf.PadStartF.data(), index, 4);
+    start = _mm256_i32gather_ps(tf.Start, index, 4);
+    above = _mm256_i32gather_ps(tf.Next, index, 4);
   }
   return _mm256_movemask_ps(fail);
 }
@@ -270,6 +299,7 @@ TETFLOW_AVX2 void IntegrateAVX2(const TransferFunction& tf, FragmentBatch& b)
   // flush them to zero (they are far below what a pixel can show).
   const unsigned csr = _mm_getcsr();
   _mm_setcsr(csr | 0x8040);  // FTZ and DAZ
+  const FloatTables tables(tf);
   const int n8 = b.Count & ~7;
   int left[FragmentBatch::Capacity];
   int nleft = 0;
@@ -277,7 +307,7 @@ TETFLOW_AVX2 void IntegrateAVX2(const TransferFunction& tf, FragmentBatch& b)
   {
     __m256 out[4];
     const int rest = IntegrateSinglePiece8(
-      tf, _mm256_loadu_ps(b.Front + k), _mm256_loadu_ps(b.Back + k), _mm256_loadu_ps(b.Length + k), out);
+      tables, _mm256_loadu_ps(b.Front + k), _mm256_loadu_ps(b.Back + k), _mm256_loadu_ps(b.Length + k), out);
     for (int c = 0; c < 4; ++c)
     {
       _mm256_storeu_ps(b.Color[c] + k, out[c]);
@@ -305,7 +335,7 @@ TETFLOW_AVX2 void IntegrateAVX2(const TransferFunction& tf, FragmentBatch& b)
     }
     const __m256i at = _mm256_load_si256(reinterpret_cast<const __m256i*>(f));
     __m256 out[4];
-    const int failed = Integrate8(tf, _mm256_i32gather_ps(b.Front, at, 4), _mm256_i32gather_ps(b.Back, at, 4),
+    const int failed = Integrate8(tables, _mm256_i32gather_ps(b.Front, at, 4), _mm256_i32gather_ps(b.Back, at, 4),
       _mm256_i32gather_ps(b.Length, at, 4), out);
     alignas(32) float result[4][8];
     for (int c = 0; c < 4; ++c)

@@ -194,6 +194,9 @@ TETFLOW_AVX2 void ScanAVX2(const ScanSetup& p, const ScanTarget& target, ScanScr
                             : _mm256_set1_ps(1.0f);
     lo = _mm256_sub_ps(lo, tref);
     hi = _mm256_sub_ps(hi, tref);
+    // Fetched first, so that their latency overlaps the divisions.
+    const __m256 alpha = _mm256_mask_i32gather_ps(zero, target.RGBA + 3, _mm256_slli_epi32(pix, 2), inList, 4);
+    const __m256 rayLength = _mm256_mask_i32gather_ps(zero, target.RayLength, pix, inList, 4);
     __m256 empty = zero;
     for (int m = 0; m < 4; ++m)
     {
@@ -206,13 +209,11 @@ TETFLOW_AVX2 void ScanAVX2(const ScanSetup& p, const ScanTarget& target, ScanScr
         _mm256_and_ps(_mm256_cmp_ps(den, zero, _CMP_EQ_OQ), _mm256_cmp_ps(num, zero, _CMP_LT_OQ)));
     }
     __m256 valid = _mm256_and_ps(inList, _mm256_andnot_ps(empty, _mm256_cmp_ps(hi, lo, _CMP_GT_OQ)));
-    const __m256 alpha = _mm256_mask_i32gather_ps(zero, target.RGBA + 3, _mm256_slli_epi32(pix, 2), valid, 4);
     valid = _mm256_and_ps(valid, _mm256_cmp_ps(alpha, opaque, _CMP_LT_OQ));
     const __m256 s = Affine8(p.S, di, dj);
     const __m256 ds = Affine8(p.T, di, dj);
     const __m256 front = _mm256_add_ps(s, _mm256_mul_ps(lo, ds));
     const __m256 back = _mm256_add_ps(s, _mm256_mul_ps(hi, ds));
-    const __m256 rayLength = _mm256_mask_i32gather_ps(zero, target.RayLength, pix, valid, 4);
     const __m256 length = _mm256_mul_ps(_mm256_sub_ps(hi, lo), rayLength);
     // Overflowed view arithmetic (absurd coordinates): no fragment.
     valid = _mm256_and_ps(valid, _mm256_cmp_ps(_mm256_and_ps(front, absMask), infinity, _CMP_LT_OQ));

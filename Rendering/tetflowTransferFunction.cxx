@@ -203,13 +203,9 @@ void TransferFunction::Build(vtkVolumeProperty* property, const double range[2])
   }
   this->BucketFirst = this->PadBucket;
   this->BucketNode.resize(this->PadBucket.size());
-  this->BucketSecondNode.resize(this->PadBucket.size());
   for (size_t b = 0; b < this->PadBucket.size(); ++b)
   {
-    const size_t first = static_cast<size_t>(this->PadBucket[b]);
-    this->BucketNode[b] = this->PadNext[first];
-    this->BucketSecondNode[b] =
-      first + 1 <= n ? this->PadNext[first + 1] : std::numeric_limits<double>::infinity();
+    this->BucketNode[b] = this->PadNext[static_cast<size_t>(this->PadBucket[b])];
   }
   auto toFloat = [](const std::vector<double>& in, std::vector<float>& out) {
     out.assign(in.begin(), in.end());
@@ -217,7 +213,6 @@ void TransferFunction::Build(vtkVolumeProperty* property, const double range[2])
   toFloat(this->PadStart, this->PadStartF);
   toFloat(this->PadNext, this->PadNextF);
   toFloat(this->BucketNode, this->BucketNodeF);
-  toFloat(this->BucketSecondNode, this->BucketSecondNodeF);
   for (int c = 0; c < 4; ++c)
   {
     toFloat(this->PadValue[c], this->PadValueF[c]);

@@ -42,14 +42,15 @@ struct TransferFunction
   // below X[0]).
   std::vector<double> PadStart, PadNext, PadValue[4], PadSlope[4];
   std::vector<int32_t> PadBucket;
-  // Per padded bucket (as PadBucket): its first padded interval, the node
-  // that ends it, and the node after that; a scalar in the bucket is in
-  // BucketFirst + (s >= BucketNode) if s < BucketSecondNode.
+  // Per padded bucket (as PadBucket): its first padded interval and the
+  // node that ends it; a scalar in the bucket is in BucketFirst + (s >=
+  // BucketNode) if it is below the next node.
   std::vector<int32_t> BucketFirst;
-  std::vector<double> BucketNode, BucketSecondNode;
+  std::vector<double> BucketNode;
   // The same in float, for the 8-lane integrals (their lookups are checked
-  // against PadStartF, and any lane in doubt takes the scalar double path).
-  std::vector<float> PadStartF, PadNextF, PadValueF[4], PadSlopeF[4], BucketNodeF, BucketSecondNodeF;
+  // against PadStartF and PadNextF, and any lane in doubt takes the scalar
+  // double path).
+  std::vector<float> PadStartF, PadNextF, PadValueF[4], PadSlopeF[4], BucketNodeF;
 
   /** Samples component 0 of the property over [range[0], range[1]]. */
   void Build(vtkVolumeProperty* property, const double range[2]);
