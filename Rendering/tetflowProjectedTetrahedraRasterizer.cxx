@@ -375,7 +375,6 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
     int32_t Pixel;
     float T;
     int32_t Tet;  // >= 0 entering, -(tet + 1) leaving
-    bool operator<(const Hit& o) const { return Pixel < o.Pixel || (Pixel == o.Pixel && T < o.T); }
   };
   vtkSMPThreadLocal<std::vector<Hit>> local;
   vtkSMPTools::For(0, mesh.NumberOfTets, [&](vtkIdType begin, vtkIdType end) {
@@ -441,33 +440,77 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
       }
     }
   });
-  std::vector<Hit> hits;
+  // Hits by pixel (a counting sort), then each pixel's few by t.
+  const size_t npix = static_cast<size_t>(width) * height;
+  this->HitStart.assign(npix + 1, 0);
+  size_t total = 0;
   for (auto& h : local)
   {
-    hits.insert(hits.end(), h.begin(), h.end());
-  }
-  vtkSMPTools::Sort(hits.begin(), hits.end());
-  this->Constraints.clear();
-  for (size_t i = 0; i < hits.size();)
-  {
-    size_t j = i;
-    int32_t left = -1;
-    for (; j < hits.size() && hits[j].Pixel == hits[i].Pixel; ++j)
+    for (const Hit& hit : h)
     {
-      if (hits[j].Tet < 0)
+      ++this->HitStart[hit.Pixel + 1];
+    }
+    total += h.size();
+  }
+  for (size_t i = 0; i < npix; ++i)
+  {
+    this->HitStart[i + 1] += this->HitStart[i];
+  }
+  std::vector<Hit> hits(total);
+  {
+    std::vector<int32_t> fill(this->HitStart.begin(), this->HitStart.end() - 1);
+    for (auto& h : local)
+    {
+      for (const Hit& hit : h)
       {
-        left = -(hits[j].Tet + 1);
-      }
-      else
-      {
-        if (left >= 0 && left != hits[j].Tet)
-        {
-          this->Constraints.emplace_back(left, hits[j].Tet);
-        }
-        left = -1;
+        hits[fill[hit.Pixel]++] = hit;
       }
     }
-    i = j;
+  }
+  vtkSMPThreadLocal<std::vector<std::pair<int32_t, int32_t>>> found;
+  vtkSMPTools::For(0, static_cast<vtkIdType>(npix), [&](vtkIdType begin, vtkIdType end) {
+    std::vector<std::pair<int32_t, int32_t>>& out = found.Local();
+    for (vtkIdType pix = begin; pix < end; ++pix)
+    {
+      Hit* first = &hits[0] + this->HitStart[pix];
+      Hit* last = &hits[0] + this->HitStart[pix + 1];
+      if (last - first < 2)
+      {
+        continue;  // no leaving followed by entering
+      }
+      // By t, ties by cell: the same order whatever the threads did.
+      for (Hit* a = first + 1; a < last; ++a)
+      {
+        const Hit h = *a;
+        Hit* b = a;
+        for (; b > first && (h.T < b[-1].T || (h.T == b[-1].T && h.Tet < b[-1].Tet)); --b)
+        {
+          *b = b[-1];
+        }
+        *b = h;
+      }
+      int32_t left = -1;
+      for (const Hit* h = first; h < last; ++h)
+      {
+        if (h->Tet < 0)
+        {
+          left = -(h->Tet + 1);
+        }
+        else
+        {
+          if (left >= 0 && left != h->Tet)
+          {
+            out.emplace_back(left, h->Tet);
+          }
+          left = -1;
+        }
+      }
+    }
+  });
+  this->Constraints.clear();
+  for (auto& f : found)
+  {
+    this->Constraints.insert(this->Constraints.end(), f.begin(), f.end());
   }
   vtkSMPTools::Sort(this->Constraints.begin(), this->Constraints.end());
   this->Constraints.erase(
@@ -775,53 +818,83 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
       box[3] = static_cast<int32_t>(std::min<double>(height - 1, y1));
     }
   });
+  // The order cut into chunks, counted per tile in parallel; each chunk
+  // then writes its entries after those of the chunks before it, so every
+  // tile's list is in the visibility order.
   const int ntiles = tilesX * tilesY;
-  this->TileStart.assign(ntiles + 1, 0);
-  vtkIdType rendered = 0;
-  for (const int32_t t : this->Order)
-  {
-    const int32_t* b = &this->PixelBox[4 * t];
-    if (b[0] < 0)
+  const vtkIdType norder = static_cast<vtkIdType>(this->Order.size());
+  const vtkIdType chunks = std::min<vtkIdType>(64, std::max<vtkIdType>(1, norder / 4096));
+  const vtkIdType chunk = (norder + chunks - 1) / chunks;
+  this->ChunkCount.assign(static_cast<size_t>(chunks) * ntiles, 0);
+  std::vector<vtkIdType> renderedIn(chunks, 0);
+  vtkSMPTools::For(0, chunks, 1, [&](vtkIdType cb, vtkIdType ce) {
+    for (vtkIdType c = cb; c < ce; ++c)
     {
-      continue;
-    }
-    ++rendered;
-    for (int y = b[1] / ts; y <= b[3] / ts; ++y)
-    {
-      for (int x = b[0] / ts; x <= b[2] / ts; ++x)
+      int64_t* count = &this->ChunkCount[c * ntiles];
+      for (vtkIdType i = c * chunk; i < std::min(norder, (c + 1) * chunk); ++i)
       {
-        ++this->TileStart[y * tilesX + x + 1];
+        const int32_t* b = &this->PixelBox[4 * this->Order[i]];
+        if (b[0] < 0)
+        {
+          continue;
+        }
+        ++renderedIn[c];
+        for (int y = b[1] / ts; y <= b[3] / ts; ++y)
+        {
+          for (int x = b[0] / ts; x <= b[2] / ts; ++x)
+          {
+            ++count[y * tilesX + x];
+          }
+        }
       }
     }
-  }
-  for (int i = 0; i < ntiles; ++i)
+  });
+  vtkIdType rendered = 0;
+  for (const vtkIdType r : renderedIn)
   {
-    this->TileStart[i + 1] += this->TileStart[i];
+    rendered += r;
   }
-  if (this->TileStart[ntiles] > std::numeric_limits<int32_t>::max() - 1)
+  this->TileStart.assign(ntiles + 1, 0);
+  int64_t sum = 0;
+  for (int tile = 0; tile < ntiles; ++tile)
+  {
+    this->TileStart[tile] = static_cast<int32_t>(std::min<int64_t>(sum, std::numeric_limits<int32_t>::max()));
+    for (vtkIdType c = 0; c < chunks; ++c)
+    {
+      const int64_t v = this->ChunkCount[c * ntiles + tile];
+      this->ChunkCount[c * ntiles + tile] = sum;  // where chunk c's entries of the tile start
+      sum += v;
+    }
+  }
+  if (sum > std::numeric_limits<int32_t>::max() - 1)
   {
     error = "too many tile entries";
     return false;
   }
-  this->TileItems.resize(this->TileStart[ntiles]);
-  {
-    std::vector<int32_t> fill(this->TileStart.begin(), this->TileStart.end() - 1);
-    for (const int32_t t : this->Order)
+  this->TileStart[ntiles] = static_cast<int32_t>(sum);
+  this->TileItems.resize(sum);
+  vtkSMPTools::For(0, chunks, 1, [&](vtkIdType cb, vtkIdType ce) {
+    for (vtkIdType c = cb; c < ce; ++c)
     {
-      const int32_t* b = &this->PixelBox[4 * t];
-      if (b[0] < 0)
+      int64_t* fill = &this->ChunkCount[c * ntiles];
+      for (vtkIdType i = c * chunk; i < std::min(norder, (c + 1) * chunk); ++i)
       {
-        continue;
-      }
-      for (int y = b[1] / ts; y <= b[3] / ts; ++y)
-      {
-        for (int x = b[0] / ts; x <= b[2] / ts; ++x)
+        const int32_t t = this->Order[i];
+        const int32_t* b = &this->PixelBox[4 * t];
+        if (b[0] < 0)
         {
-          this->TileItems[fill[y * tilesX + x]++] = t;
+          continue;
+        }
+        for (int y = b[1] / ts; y <= b[3] / ts; ++y)
+        {
+          for (int x = b[0] / ts; x <= b[2] / ts; ++x)
+          {
+            this->TileItems[fill[y * tilesX + x]++] = t;
+          }
         }
       }
     }
-  }
+  });
   stats.RenderedTetrahedra = rendered;
   stats.BinSeconds = Now() - t0;
   if (this->Progress)

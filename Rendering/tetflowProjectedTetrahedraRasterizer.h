@@ -73,6 +73,7 @@ private:
   // the RayFrame of this render), for sorts that use them.
   void FindRayConstraints(const PreparedMesh& mesh, const void* frame, int width, int height);
   std::vector<std::pair<int32_t, int32_t>> Constraints;
+  std::vector<int32_t> HitStart;  // per pixel, its first boundary hit
 
   // Per-frame buffers, kept between frames to avoid allocation.
   std::vector<double> Screen;   // x, y per point (pixel units, centre of pixel i at x = i)
@@ -82,6 +83,7 @@ private:
   std::vector<int32_t> PixelBox;  // 4 per tet: x0, y0, x1, y1, inclusive (x0 < 0: culled)
   std::vector<uint8_t> Clipped;
   std::vector<int32_t> TileStart, TileItems;
+  std::vector<int64_t> ChunkCount;  // binning: per chunk of the order and tile
   std::vector<float> RayLength, MinT, MaxT;
 };
 

@@ -29,7 +29,7 @@ void vtkCentroidVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mesh,
       this->Keys[t] = static_cast<float>(key);
     }
   });
-  tetflow::RadixSortByKey(this->Keys, frontToBack);
+  tetflow::RadixSortByKey(this->Keys, frontToBack, *this->RadixScratch);
   this->NumberOfCycleBreaks = 0;
 }
 

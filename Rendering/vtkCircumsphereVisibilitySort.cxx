@@ -37,7 +37,7 @@ void vtkCircumsphereVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& me
   const tetflow::ViewPoint& view, std::vector<int32_t>& frontToBack)
 {
   ComputeKeys(mesh, view, this->Keys);
-  tetflow::RadixSortByKey(this->Keys, frontToBack);
+  tetflow::RadixSortByKey(this->Keys, frontToBack, *this->RadixScratch);
   this->NumberOfCycleBreaks = 0;
 }
 

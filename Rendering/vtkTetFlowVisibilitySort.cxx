@@ -1,4 +1,5 @@
 #include "vtkTetFlowVisibilitySort.h"
+#include "tetflowRadixSort.h"
 #include "tetflowPreparedMesh.h"
 
 #include "vtkCamera.h"
@@ -10,7 +11,8 @@
 #include <cmath>
 
 vtkTetFlowVisibilitySort::vtkTetFlowVisibilitySort()
-  : Mesh(new tetflow::PreparedMesh)
+  : RadixScratch(new tetflow::RadixSortScratch)
+  , Mesh(new tetflow::PreparedMesh)
   , Cells(vtkIdTypeArray::New())
 {
 }

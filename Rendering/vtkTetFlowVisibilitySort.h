@@ -27,6 +27,7 @@ class vtkIdTypeArray;
 namespace tetflow
 {
 struct PreparedMesh;
+struct RadixSortScratch;
 
 /** Where the viewer is, in the mesh's coordinates. */
 struct ViewPoint
@@ -83,6 +84,8 @@ protected:
 
   vtkIdType NumberOfCycleBreaks = 0;
   const std::vector<std::pair<int32_t, int32_t>>* RayConstraints = nullptr;
+  /** The radix sort's buffers, kept between frames. */
+  std::unique_ptr<tetflow::RadixSortScratch> RadixScratch;
 
 private:
   std::unique_ptr<tetflow::PreparedMesh> Mesh;

@@ -172,7 +172,7 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
   // word lookups, as a binary heap would give it but without its O(log n)
   // cache misses.
   vtkCircumsphereVisibilitySort::ComputeKeys(mesh, view, this->Keys);
-  tetflow::RadixSortByKey(this->Keys, this->ByKey);
+  tetflow::RadixSortByKey(this->Keys, this->ByKey, *this->RadixScratch);
   this->Rank.resize(n);
   for (vtkIdType i = 0; i < n; ++i)
   {
