@@ -34,7 +34,9 @@ bool PreparedMesh::Build(vtkDataSet* input, vtkDataArray* scalars, std::string& 
     std::lock_guard<std::mutex> guard(this->Lock);
     this->SphereCache.clear();
     this->CentroidCache.clear();
+    this->GradientCache.clear();
     this->NeighborCache.clear();
+    this->NeighborFaceCache.clear();
     this->ViolationCache = -1;
   }
   if (!input)
@@ -241,6 +243,53 @@ const std::vector<double>& PreparedMesh::Centroids() const
   return this->CentroidCache;
 }
 
+const std::vector<double>& PreparedMesh::ScalarGradients() const
+{
+  std::lock_guard<std::mutex> guard(this->Lock);
+  if (!this->GradientCache.empty() || this->NumberOfTets == 0)
+  {
+    return this->GradientCache;
+  }
+  this->GradientCache.assign(3 * this->NumberOfTets, 0.0);
+  if (this->CellScalars)
+  {
+    return this->GradientCache;
+  }
+  vtkSMPTools::For(0, this->NumberOfTets, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      // g from g . e_k = s_k - s_0 (Cramer's rule on the edges from p0).
+      const int32_t* v = &this->Tets[4 * t];
+      const double* p0 = &this->Points[3 * v[0]];
+      const double s0 = this->Scalars[v[0]];
+      double e[3][3], ds[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        for (int d = 0; d < 3; ++d)
+        {
+          e[k][d] = this->Points[3 * v[k + 1] + d] - p0[d];
+        }
+        ds[k] = static_cast<double>(this->Scalars[v[k + 1]]) - s0;
+      }
+      const double c12[3] = { e[1][1] * e[2][2] - e[1][2] * e[2][1],
+        e[1][2] * e[2][0] - e[1][0] * e[2][2], e[1][0] * e[2][1] - e[1][1] * e[2][0] };
+      const double c20[3] = { e[2][1] * e[0][2] - e[2][2] * e[0][1],
+        e[2][2] * e[0][0] - e[2][0] * e[0][2], e[2][0] * e[0][1] - e[2][1] * e[0][0] };
+      const double c01[3] = { e[0][1] * e[1][2] - e[0][2] * e[1][1],
+        e[0][2] * e[1][0] - e[0][0] * e[1][2], e[0][0] * e[1][1] - e[0][1] * e[1][0] };
+      const double det = e[0][0] * c12[0] + e[0][1] * c12[1] + e[0][2] * c12[2];
+      if (det != 0.0)
+      {
+        for (int d = 0; d < 3; ++d)
+        {
+          this->GradientCache[3 * t + d] = (ds[0] * c12[d] + ds[1] * c20[d] + ds[2] * c01[d]) / det;
+        }
+      }
+    }
+  });
+  return this->GradientCache;
+}
+
 const std::vector<int32_t>& PreparedMesh::Neighbors() const
 {
   std::lock_guard<std::mutex> guard(this->Lock);
@@ -294,7 +343,31 @@ const std::vector<int32_t>& PreparedMesh::Neighbors() const
     }
     i = j;
   }
+  this->NeighborFaceCache.assign(4 * n, 255);
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        const int32_t u = this->NeighborCache[4 * t + k];
+        for (int kk = 0; u >= 0 && kk < 4; ++kk)
+        {
+          if (this->NeighborCache[4 * u + kk] == t)
+          {
+            this->NeighborFaceCache[4 * t + k] = static_cast<uint8_t>(kk);
+          }
+        }
+      }
+    }
+  });
   return this->NeighborCache;
+}
+
+const std::vector<uint8_t>& PreparedMesh::NeighborFaces() const
+{
+  this->Neighbors();
+  std::lock_guard<std::mutex> guard(this->Lock);
+  return this->NeighborFaceCache;
 }
 
 vtkIdType PreparedMesh::DelaunayViolations() const

@@ -43,9 +43,15 @@ struct PreparedMesh
   // Lazily built helpers (thread-safe).
   const std::vector<double>& Circumspheres() const;  // cx, cy, cz, r^2 per tet
   const std::vector<double>& Centroids() const;      // x, y, z per tet
+  /** The gradient of the linear scalar in each tet (3 per tet; zero for
+   *  cell scalars and flat tets). */
+  const std::vector<double>& ScalarGradients() const;
   /** Neighbour across the face opposite vertex k (4 per tet), -1 on the
    *  boundary or where more than two tetrahedra share a face. */
   const std::vector<int32_t>& Neighbors() const;
+  /** For each face (4 per tet) with a neighbour, which face of the
+   *  neighbour it is (0..3); 255 without one. */
+  const std::vector<uint8_t>& NeighborFaces() const;
   /** Interior faces whose opposite vertex lies inside or on the other tet's
    *  circumsphere, by exact predicates (vtkDelaunayCheck): zero when the
    *  circumscribing-sphere order is exact. */
@@ -55,7 +61,9 @@ private:
   mutable std::mutex Lock;
   mutable std::vector<double> SphereCache;
   mutable std::vector<double> CentroidCache;
+  mutable std::vector<double> GradientCache;
   mutable std::vector<int32_t> NeighborCache;
+  mutable std::vector<uint8_t> NeighborFaceCache;
   mutable vtkIdType ViolationCache = -1;
 };
 

@@ -82,7 +82,7 @@ void FacePlane(const double* a, const double* b, const double* c, const double* 
   den.Y = n[0] * rf.D[0][2] + n[1] * rf.D[1][2] + n[2] * rf.D[2][2];
 }
 
-void SetupTet(const PreparedMesh& mesh, vtkIdType tet, const RayFrame& rf, TetSetup& ts)
+void SetupTet(const PreparedMesh& mesh, const double* gradients, vtkIdType tet, const RayFrame& rf, TetSetup& ts)
 {
   const int32_t* v = &mesh.Tets[4 * tet];
   const double* p[4] = { &mesh.Points[3 * v[0]], &mesh.Points[3 * v[1]], &mesh.Points[3 * v[2]],
@@ -91,40 +91,9 @@ void SetupTet(const PreparedMesh& mesh, vtkIdType tet, const RayFrame& rf, TetSe
   {
     FacePlane(p[(m + 1) % 4], p[(m + 2) % 4], p[(m + 3) % 4], p[m], rf, ts.Num[m], ts.Den[m]);
   }
-  // Scalar gradient g from g . e_k = s_k - s_0.
-  double g[3] = { 0, 0, 0 };
-  double s0;
-  if (mesh.CellScalars)
-  {
-    s0 = mesh.Scalars[tet];
-  }
-  else
-  {
-    s0 = mesh.Scalars[v[0]];
-    double e[3][3], ds[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      for (int d = 0; d < 3; ++d)
-      {
-        e[k][d] = p[k + 1][d] - p[0][d];
-      }
-      ds[k] = static_cast<double>(mesh.Scalars[v[k + 1]]) - s0;
-    }
-    const double c12[3] = { e[1][1] * e[2][2] - e[1][2] * e[2][1],
-      e[1][2] * e[2][0] - e[1][0] * e[2][2], e[1][0] * e[2][1] - e[1][1] * e[2][0] };
-    const double c20[3] = { e[2][1] * e[0][2] - e[2][2] * e[0][1],
-      e[2][2] * e[0][0] - e[2][0] * e[0][2], e[2][0] * e[0][1] - e[2][1] * e[0][0] };
-    const double c01[3] = { e[0][1] * e[1][2] - e[0][2] * e[1][1],
-      e[0][2] * e[1][0] - e[0][0] * e[1][2], e[0][0] * e[1][1] - e[0][1] * e[1][0] };
-    const double det = e[0][0] * c12[0] + e[0][1] * c12[1] + e[0][2] * c12[2];
-    if (det != 0.0)
-    {
-      for (int d = 0; d < 3; ++d)
-      {
-        g[d] = (ds[0] * c12[d] + ds[1] * c20[d] + ds[2] * c01[d]) / det;
-      }
-    }
-  }
+  // The scalar: s0 at p0 plus the (view-independent, cached) gradient.
+  const double* g = &gradients[3 * tet];
+  const double s0 = mesh.CellScalars ? mesh.Scalars[tet] : mesh.Scalars[v[0]];
   ts.S.C = s0 + g[0] * (rf.O[0][0] - p[0][0]) + g[1] * (rf.O[1][0] - p[0][1]) +
     g[2] * (rf.O[2][0] - p[0][2]);
   ts.S.X = g[0] * rf.O[0][1] + g[1] * rf.O[1][1] + g[2] * rf.O[2][1];
@@ -146,6 +115,7 @@ struct ThreadStats
 struct TileContext
 {
   const PreparedMesh* Mesh;
+  const double* Gradients;  // 3 per tet
   const RayFrame* Frame;
   const double* Screen;
   const int32_t* PixelBox;
@@ -313,7 +283,7 @@ struct TileWorker
         const int32_t tet = ctx.TileItems[item];
         const int32_t* box = &ctx.PixelBox[4 * tet];
         // Steps III-VI over the tetrahedron's pixels within this tile.
-        SetupTet(*ctx.Mesh, tet, *ctx.Frame, ts);
+        SetupTet(*ctx.Mesh, ctx.Gradients, tet, *ctx.Frame, ts);
         if (MakeScanSetup(*ctx.Mesh, tet, *ctx.Frame, ts, ctx.Screen, ctx.Clipped[tet] != 0,
               std::max(x0, box[0]), std::max(y0, box[1]), std::min(x1, box[2]), std::min(y1, box[3]), scan))
         {
@@ -906,6 +876,7 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
   t0 = Now();
   TileContext ctx;
   ctx.Mesh = &mesh;
+  ctx.Gradients = mesh.ScalarGradients().data();
   ctx.Frame = &rf;
   ctx.Screen = this->Screen.data();
   ctx.PixelBox = this->PixelBox.data();

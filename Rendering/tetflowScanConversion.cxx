@@ -36,8 +36,20 @@ inline int CandidatePixels(const ScanSetup& p, int width, ScanScratch& scratch)
     scratch.DJ.resize(room);
     scratch.Pixel.resize(room);
   }
-  scratch.XMin.assign(rows, p.HasSilhouette ? INFINITY : static_cast<double>(p.X0));
-  scratch.XMax.assign(rows, p.HasSilhouette ? -INFINITY : static_cast<double>(p.X1));
+  if (scratch.XMin.size() < static_cast<size_t>(rows))
+  {
+    scratch.XMin.resize(rows);
+    scratch.XMax.resize(rows);
+  }
+  double* xmin = scratch.XMin.data();
+  double* xmax = scratch.XMax.data();
+  const double lo = p.HasSilhouette ? INFINITY : static_cast<double>(p.X0);
+  const double hi = p.HasSilhouette ? -INFINITY : static_cast<double>(p.X1);
+  for (int r = 0; r < rows; ++r)
+  {
+    xmin[r] = lo;
+    xmax[r] = hi;
+  }
   if (p.HasSilhouette)
   {
     for (int a = 0; a < 4; ++a)
@@ -56,16 +68,16 @@ inline int CandidatePixels(const ScanSetup& p, int width, ScanScratch& scratch)
         if (u[1] == v[1])
         {
           // A horizontal segment on row r0 (== r1).
-          scratch.XMin[r0] = std::min({ scratch.XMin[r0], u[0], v[0] });
-          scratch.XMax[r0] = std::max({ scratch.XMax[r0], u[0], v[0] });
+          xmin[r0] = std::min({ xmin[r0], u[0], v[0] });
+          xmax[r0] = std::max({ xmax[r0], u[0], v[0] });
           continue;
         }
         const double slope = (v[0] - u[0]) / (v[1] - u[1]);
         for (int r = r0; r <= r1; ++r)
         {
           const double x = u[0] + ((p.Y0 + r) - u[1]) * slope;
-          scratch.XMin[r] = std::min(scratch.XMin[r], x);
-          scratch.XMax[r] = std::max(scratch.XMax[r], x);
+          xmin[r] = std::min(xmin[r], x);
+          xmax[r] = std::max(xmax[r], x);
         }
       }
     }
@@ -73,12 +85,12 @@ inline int CandidatePixels(const ScanSetup& p, int width, ScanScratch& scratch)
   int n = 0;
   for (int r = 0; r < rows; ++r)
   {
-    if (!(scratch.XMin[r] <= scratch.XMax[r]))
+    if (!(xmin[r] <= xmax[r]))
     {
       continue;
     }
-    const int i0 = std::max(p.X0, static_cast<int>(std::ceil(scratch.XMin[r])));
-    const int i1 = std::min(p.X1, static_cast<int>(std::floor(scratch.XMax[r])));
+    const int i0 = std::max(p.X0, static_cast<int>(std::ceil(xmin[r])));
+    const int i1 = std::min(p.X1, static_cast<int>(std::floor(xmax[r])));
     const int32_t row = (p.Y0 + r) * width;
     const float dj = static_cast<float>(r);
     for (int i = i0; i <= i1; ++i, ++n)

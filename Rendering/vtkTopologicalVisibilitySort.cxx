@@ -75,40 +75,34 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
 {
   const vtkIdType n = mesh.NumberOfTets;
   const std::vector<int32_t>& nb = mesh.Neighbors();
-  this->Behind.assign(n, 0);
-  this->InDegree.assign(n, 0);
+  const std::vector<uint8_t>& mirror = mesh.NeighborFaces();
+  this->KahnCells.resize(n);
+  this->Side.resize(4 * n);
+  KahnCell* cells = this->KahnCells.data();
 
-  // Classify each face of each tetrahedron for this view: is the eye on the
-  // outer side of the face (the neighbour is in front) or the inner side
-  // (the neighbour is behind)?
+  // Classify each interior face for this view: is the eye on the outer
+  // side of it as seen from a tetrahedron (the neighbour is in front) or
+  // the inner side (the neighbour is behind)?  Each face's plane and the
+  // eye's side of it are evaluated once, by the tetrahedron of lower index,
+  // for both (no spurious two-cycles from rounding).
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType t = begin; t < end; ++t)
     {
       const int32_t* v = &mesh.Tets[4 * t];
-      int32_t front = 0;
-      uint8_t behind = 0, inFront = 0;
       for (int k = 0; k < 4; ++k)
       {
-        if (nb[4 * t + k] < 0)
+        const int32_t u = nb[4 * t + k];
+        if (u <= t)
         {
-          continue;
+          continue;  // boundary, or the neighbour's to evaluate
         }
-        // The face's plane from its vertices in ascending id order, so that
-        // both tetrahedra sharing it evaluate the eye's side bit for bit
-        // alike (no spurious two-cycles from rounding); each then orients it
-        // by its own opposite vertex, which is far from the plane.
-        int32_t f[3] = { v[(k + 1) % 4], v[(k + 2) % 4], v[(k + 3) % 4] };
-        std::sort(f, f + 3);
-        const double* a = &mesh.Points[3 * f[0]];
-        const double* b = &mesh.Points[3 * f[1]];
-        const double* c = &mesh.Points[3 * f[2]];
-        const double* o = &mesh.Points[3 * v[k]];
+        const double* a = &mesh.Points[3 * v[(k + 1) % 4]];
+        const double* b = &mesh.Points[3 * v[(k + 2) % 4]];
+        const double* c = &mesh.Points[3 * v[(k + 3) % 4]];
         const double ab[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
         const double ac[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
         const double nrm[3] = { ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2],
           ab[0] * ac[1] - ab[1] * ac[0] };
-        const double opposite =
-          nrm[0] * (o[0] - a[0]) + nrm[1] * (o[1] - a[1]) + nrm[2] * (o[2] - a[2]);
         double eyeSide;
         if (view.Parallel)
         {
@@ -120,20 +114,45 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
           eyeSide = nrm[0] * (view.Eye[0] - a[0]) + nrm[1] * (view.Eye[1] - a[1]) +
             nrm[2] * (view.Eye[2] - a[2]);
         }
-        // > 0: the eye is on the outer side of this face of t.
-        const double side = opposite > 0.0 ? -eyeSide : (opposite < 0.0 ? eyeSide : 0.0);
-        if (side > 0.0)
+        // Each side oriented by its own opposite vertex, far from the plane
+        // (> 0: the eye is on the outer side of the face as that
+        // tetrahedron sees it).  Folded cells, both on one side of their
+        // face, then see each other in front: a cycle, broken below.
+        auto sideFrom = [&](const double* o) {
+          const double opposite =
+            nrm[0] * (o[0] - a[0]) + nrm[1] * (o[1] - a[1]) + nrm[2] * (o[2] - a[2]);
+          const double side = opposite > 0.0 ? -eyeSide : (opposite < 0.0 ? eyeSide : 0.0);
+          return static_cast<int8_t>(side > 0.0 ? 1 : (side < 0.0 ? -1 : 0));
+        };
+        const int kk = mirror[4 * t + k];
+        this->Side[4 * t + k] = sideFrom(&mesh.Points[3 * v[k]]);
+        this->Side[4 * u + kk] = sideFrom(&mesh.Points[3 * mesh.Tets[4 * u + kk]]);
+      }
+    }
+  });
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      KahnCell& cell = cells[t];
+      int32_t front = 0;
+      uint8_t behind = 0, inFront = 0;
+      for (int k = 0; k < 4; ++k)
+      {
+        cell.Neighbor[k] = nb[4 * t + k];
+        const int8_t s = nb[4 * t + k] >= 0 ? this->Side[4 * t + k] : 0;
+        if (s > 0)
         {
           ++front;
           inFront |= static_cast<uint8_t>(1u << k);
         }
-        else if (side < 0.0)
+        else if (s < 0)
         {
           behind |= static_cast<uint8_t>(1u << k);
         }
       }
-      this->InDegree[t] = front;
-      this->Behind[t] = static_cast<uint8_t>(behind | (inFront << 4));
+      cell.InDegree = front;
+      cell.Behind = static_cast<uint8_t>(behind | (inFront << 4));
+      cell.Done = 0;
     }
   });
 
@@ -147,7 +166,7 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
     {
       ++this->ExtraNextStart[e.first + 1];
       ++this->ExtraPrevStart[e.second + 1];
-      ++this->InDegree[e.second];
+      ++cells[e.second].InDegree;
     }
     for (vtkIdType t = 0; t < n; ++t)
     {
@@ -173,25 +192,25 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
   // cache misses.
   vtkCircumsphereVisibilitySort::ComputeKeys(mesh, view, this->Keys);
   tetflow::RadixSortByKey(this->Keys, this->ByKey, *this->RadixScratch);
-  this->Rank.resize(n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    this->Rank[this->ByKey[i]] = static_cast<int32_t>(i);
-  }
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      cells[this->ByKey[i]].Rank = static_cast<int32_t>(i);
+    }
+  });
   RankQueue ready{ this->ReadyBits };
   ready.Reset(static_cast<size_t>(n));
   for (vtkIdType t = 0; t < n; ++t)
   {
-    if (this->InDegree[t] == 0)
+    if (cells[t].InDegree == 0)
     {
-      ready.Push(this->Rank[t]);
+      ready.Push(cells[t].Rank);
     }
   }
-  std::vector<uint8_t> done(n, 0);
   frontToBack.clear();
   frontToBack.reserve(n);
   this->NumberOfCycleBreaks = 0;
-  bool haveByKey = false;
+  bool haveVisit = false;
   size_t cursor = 0;
   while (static_cast<vtkIdType>(frontToBack.size()) < n)
   {
@@ -200,7 +219,7 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
     while (ready.Pop(rank))
     {
       const int32_t c = this->ByKey[rank];
-      if (!done[c])
+      if (!cells[c].Done)
       {
         t = c;
         break;
@@ -213,12 +232,12 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
       // of it until a cell repeats: that closes a cycle.  Force out the
       // cycle's nearest cell, so that only a relation inside the cycle is
       // broken.
-      if (!haveByKey)
+      if (!haveVisit)
       {
-        haveByKey = true;
+        haveVisit = true;
         this->Visit.assign(n, 0);
       }
-      while (done[this->ByKey[cursor]])
+      while (cells[this->ByKey[cursor]].Done)
       {
         ++cursor;
       }
@@ -231,15 +250,15 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
         int32_t next = -1;
         for (int k = 0; k < 4 && next < 0; ++k)
         {
-          const int32_t u = nb[4 * c + k];
-          if ((this->Behind[c] & (1u << (4 + k))) && !done[u])
+          const int32_t u = cells[c].Neighbor[k];
+          if ((cells[c].Behind & (1u << (4 + k))) && !cells[u].Done)
           {
             next = u;
           }
         }
         for (int32_t e = this->ExtraPrevStart[c]; e < this->ExtraPrevStart[c + 1] && next < 0; ++e)
         {
-          if (!done[this->ExtraPrev[e]])
+          if (!cells[this->ExtraPrev[e]].Done)
           {
             next = this->ExtraPrev[e];
           }
@@ -258,8 +277,8 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
         int32_t next = -1;
         for (int k = 0; k < 4 && next < 0; ++k)
         {
-          const int32_t u = nb[4 * d + k];
-          if ((this->Behind[d] & (1u << (4 + k))) && !done[u] && this->Visit[u] == stamp)
+          const int32_t u = cells[d].Neighbor[k];
+          if ((cells[d].Behind & (1u << (4 + k))) && !cells[u].Done && this->Visit[u] == stamp)
           {
             next = u;
           }
@@ -267,7 +286,7 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
         for (int32_t e = this->ExtraPrevStart[d]; e < this->ExtraPrevStart[d + 1] && next < 0; ++e)
         {
           const int32_t u = this->ExtraPrev[e];
-          if (!done[u] && this->Visit[u] == stamp)
+          if (!cells[u].Done && this->Visit[u] == stamp)
           {
             next = u;
           }
@@ -283,26 +302,26 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
         }
       }
     }
-    done[t] = 1;
+    KahnCell& cell = cells[t];
+    cell.Done = 1;
     frontToBack.push_back(t);
-    const uint8_t behind = this->Behind[t];
     for (int k = 0; k < 4; ++k)
     {
-      if (behind & (1u << k))
+      if (cell.Behind & (1u << k))
       {
-        const int32_t u = nb[4 * t + k];
-        if (--this->InDegree[u] == 0 && !done[u])
+        KahnCell& u = cells[cell.Neighbor[k]];
+        if (--u.InDegree == 0 && !u.Done)
         {
-          ready.Push(this->Rank[u]);
+          ready.Push(u.Rank);
         }
       }
     }
     for (int32_t e = this->ExtraNextStart[t]; e < this->ExtraNextStart[t + 1]; ++e)
     {
-      const int32_t u = this->ExtraNext[e];
-      if (--this->InDegree[u] == 0 && !done[u])
+      KahnCell& u = cells[this->ExtraNext[e]];
+      if (--u.InDegree == 0 && !u.Done)
       {
-        ready.Push(this->Rank[u]);
+        ready.Push(u.Rank);
       }
     }
   }

@@ -51,12 +51,22 @@ protected:
   ~vtkTopologicalVisibilitySort() override = default;
 
 private:
+  // Per cell, what Kahn's algorithm reads and writes when it emits the cell
+  // or a neighbour releases it, together (32 bytes: one cache miss, not
+  // one an array).
+  struct KahnCell
+  {
+    int32_t Neighbor[4];
+    int32_t InDegree;
+    int32_t Rank;     // position in ByKey
+    uint8_t Behind;   // bit k: neighbour k is behind; bit 4 + k: it is in front
+    uint8_t Done;
+  };
+  std::vector<KahnCell> KahnCells;
+  std::vector<int8_t> Side;  // per face: +1 the eye on its outer side, -1 on the inner
   std::vector<float> Keys;
-  std::vector<uint8_t> Behind;   // bit k: neighbour k is behind; bit 4 + k: it is in front
-  std::vector<int32_t> InDegree;
   std::vector<int32_t> ByKey;
   std::vector<int32_t> Visit;
-  std::vector<int32_t> Rank;     // position of each cell in ByKey
   std::vector<std::vector<uint64_t>> ReadyBits;  // Kahn's ready cells: a bitmap over ranks, by level
   // Ray constraints as adjacency lists (CSR): successors and predecessors.
   std::vector<int32_t> ExtraNextStart, ExtraNext, ExtraPrevStart, ExtraPrev;
