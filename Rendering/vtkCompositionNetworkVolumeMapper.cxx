@@ -12,6 +12,8 @@
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkPropCollection.h"
+#include "vtkSMPTools.h"
 #include "vtkTetrahedralMeshPreprocessor.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
@@ -114,12 +116,24 @@ void vtkCompositionNetworkVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkRenderWindow* win = ren->GetRenderWindow();
   auto* glwin = vtkOpenGLRenderWindow::SafeDownCast(win);
   const size_t npix = static_cast<size_t>(w) * h;
-  this->Depth.resize(npix);
   this->Image.resize(4 * npix);
-  win->GetZbufferData(origin[0], origin[1], origin[0] + w - 1, origin[1] + h - 1, this->Depth.data());
-  // Without opaque geometry in front of the far plane, rays need no stop.
-  const bool opaque =
-    std::any_of(this->Depth.begin(), this->Depth.end(), [](float z) { return z < 1.0f; });
+  // Opaque geometry can be in the depth buffer only if the renderer kept it
+  // or drew something other than volumes; without any in front of the far
+  // plane, rays need no stop.
+  bool opaque = ren->GetPreserveDepthBuffer() != 0;
+  vtkCollectionSimpleIterator it;
+  vtkPropCollection* props = ren->GetViewProps();
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it))
+  {
+    opaque = opaque || (prop->GetVisibility() && !vtkVolume::SafeDownCast(prop));
+  }
+  if (opaque)
+  {
+    this->Depth.resize(npix);
+    win->GetZbufferData(origin[0], origin[1], origin[0] + w - 1, origin[1] + h - 1, this->Depth.data());
+    opaque = std::any_of(this->Depth.begin(), this->Depth.end(), [](float z) { return z < 1.0f; });
+  }
 
   if (!this->RenderImage(ren, vol, w, h, opaque ? this->Depth.data() : nullptr, this->Image.data()))
   {
@@ -132,20 +146,42 @@ void vtkCompositionNetworkVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
 
   // The covered rectangle, as 8-bit premultiplied RGBA (the framebuffer's
-  // precision), rounded.
+  // precision), rounded: rows in parallel, each converted whole and its
+  // covered extent noted.
+  this->RowBytes.resize(4 * npix);
+  std::vector<int> rowLo(h), rowHi(h);
+  vtkSMPTools::For(0, h, [&](vtkIdType jb, vtkIdType je) {
+    for (vtkIdType j = jb; j < je; ++j)
+    {
+      const float* src = &this->Image[4 * static_cast<size_t>(j) * w];
+      unsigned char* dst = &this->RowBytes[4 * static_cast<size_t>(j) * w];
+      int lo = w, hi = -1;
+      for (int i = 0; i < w; ++i)
+      {
+        if (src[4 * i + 3] > 0.0f)
+        {
+          lo = std::min(lo, i);
+          hi = i;
+        }
+      }
+      rowLo[j] = lo;
+      rowHi[j] = hi;
+      for (int k = 4 * lo; k < 4 * (hi + 1); ++k)
+      {
+        const float v = src[k] * 255.0f + 0.5f;
+        dst[k] = static_cast<unsigned char>(v >= 255.0f ? 255.0f : (v > 0.0f ? v : 0.0f));
+      }
+    }
+  });
   int x0 = w, x1 = -1, y0 = h, y1 = -1;
   for (int j = 0; j < h; ++j)
   {
-    const float* row = &this->Image[4 * static_cast<size_t>(j) * w];
-    for (int i = 0; i < w; ++i)
+    if (rowHi[j] >= 0)
     {
-      if (row[4 * i + 3] > 0.0f)
-      {
-        x0 = std::min(x0, i);
-        x1 = std::max(x1, i);
-        y0 = std::min(y0, j);
-        y1 = std::max(y1, j);
-      }
+      x0 = std::min(x0, rowLo[j]);
+      x1 = std::max(x1, rowHi[j]);
+      y0 = std::min(y0, j);
+      y1 = j;
     }
   }
   if (x1 < x0)
@@ -156,12 +192,14 @@ void vtkCompositionNetworkVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->Bytes.resize(4 * static_cast<size_t>(cw) * ch);
   for (int j = 0; j < ch; ++j)
   {
-    const float* src = &this->Image[4 * (static_cast<size_t>(j + y0) * w + x0)];
+    // Outside a row's own extent the pixels are empty.
     unsigned char* dst = &this->Bytes[4 * static_cast<size_t>(j) * cw];
-    for (int k = 0; k < 4 * cw; ++k)
+    const int lo = rowLo[j + y0], hi = rowHi[j + y0];
+    std::fill(dst, dst + 4 * cw, static_cast<unsigned char>(0));
+    if (hi >= lo)
     {
-      const float v = src[k] * 255.0f + 0.5f;
-      dst[k] = static_cast<unsigned char>(v >= 255.0f ? 255.0f : (v > 0.0f ? v : 0.0f));
+      std::copy(&this->RowBytes[4 * (static_cast<size_t>(j + y0) * w + lo)],
+        &this->RowBytes[4 * (static_cast<size_t>(j + y0) * w + hi + 1)], dst + 4 * (lo - x0));
     }
   }
 

@@ -89,7 +89,7 @@ private:
   std::unique_ptr<tetflow::VolumeRenderEngine> Engine;
   vtkTetrahedralMeshPreprocessor* Preprocessor;
   std::vector<float> Image, Depth;
-  std::vector<unsigned char> Bytes;
+  std::vector<unsigned char> Bytes, RowBytes;
   std::string SortNameCache, ArrayKey;
 
   vtkCompositionNetworkVolumeMapper(const vtkCompositionNetworkVolumeMapper&) = delete;
