@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace tetflow
@@ -171,8 +172,8 @@ int ProjectionClass(const Vec2 q[4])
 // The tetrahedron's planes and scalar over the rectangle [x0, x1] x [y0, y1]
 // in the scan conversion's float form: relative to the corner (x0, y0) and
 // to TRef, the ray parameter of the centroid on the rectangle's middle ray,
-// each face's (numerator, denominator) scaled to magnitude 1 (t is their
-// ratio).  False where the view arithmetic overflowed (absurd coordinates).
+// each face's (numerator, denominator) scaled by a power of two to below 2
+// (t is their ratio).  False where the view arithmetic overflowed (absurd coordinates).
 bool MakeScanSetup(const PreparedMesh& mesh, vtkIdType tet, const RayFrame& rf, const TetSetup& ts,
   const double* screen, bool clipped, int x0, int y0, int x1, int y1, ScanSetup& out)
 {
@@ -213,16 +214,25 @@ bool MakeScanSetup(const PreparedMesh& mesh, vtkIdType tet, const RayFrame& rf, 
     const double den0 = den(x0, y0);
     const double f[6] = { num(x0, y0) - tr * den0, num.X - tr * den.X, num.Y - tr * den.Y, den0, den.X,
       den.Y };
-    double scale = 0.0;
+    double largest = 0.0;
     for (const double c : f)
     {
-      scale = std::max(scale, std::abs(c));
+      largest = std::max(largest, std::abs(c));
     }
-    if (!(scale > 0.0 && scale < std::numeric_limits<double>::infinity()))
+    if (!(largest > 0.0 && largest < std::numeric_limits<double>::infinity()))
     {
       return false;
     }
-    scale = 1.0 / scale;
+    // A power of two (exact, and no division): largest * scale in [1, 2).
+    uint64_t bits;
+    std::memcpy(&bits, &largest, sizeof(bits));
+    const uint64_t exponent = bits >> 52;  // biased; largest is finite and > 0
+    double scale = 1.0 / largest;          // (a denormal largest: rare)
+    if (exponent > 0 && exponent < 2046)
+    {
+      bits = (2046 - exponent) << 52;
+      std::memcpy(&scale, &bits, sizeof(scale));
+    }
     for (int c = 0; c < 3; ++c)
     {
       out.Num[m][c] = static_cast<float>(f[c] * scale);

@@ -313,6 +313,11 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
         if (--u.InDegree == 0 && !u.Done)
         {
           ready.Push(u.Rank);
+          // u is emitted soon (it is just behind t): fetch its neighbours.
+          for (int m = 0; m < 4; ++m)
+          {
+            __builtin_prefetch(&cells[std::max(0, u.Neighbor[m])]);
+          }
         }
       }
     }
