@@ -243,14 +243,14 @@ const std::vector<double>& PreparedMesh::Centroids() const
   return this->CentroidCache;
 }
 
-const std::vector<double>& PreparedMesh::ScalarGradients() const
+const std::vector<float>& PreparedMesh::ScalarGradients() const
 {
   std::lock_guard<std::mutex> guard(this->Lock);
   if (!this->GradientCache.empty() || this->NumberOfTets == 0)
   {
     return this->GradientCache;
   }
-  this->GradientCache.assign(3 * this->NumberOfTets, 0.0);
+  this->GradientCache.assign(3 * this->NumberOfTets, 0.0f);
   if (this->CellScalars)
   {
     return this->GradientCache;
@@ -282,12 +282,19 @@ const std::vector<double>& PreparedMesh::ScalarGradients() const
       {
         for (int d = 0; d < 3; ++d)
         {
-          this->GradientCache[3 * t + d] = (ds[0] * c12[d] + ds[1] * c20[d] + ds[2] * c01[d]) / det;
+          this->GradientCache[3 * t + d] = static_cast<float>((ds[0] * c12[d] + ds[1] * c20[d] + ds[2] * c01[d]) / det);
         }
       }
     }
   });
   return this->GradientCache;
+}
+
+size_t PreparedMesh::MemoryBytes() const
+{
+  std::lock_guard<std::mutex> guard(this->Lock);
+  return VectorBytes(this->Points, this->Tets, this->CellIds, this->Scalars, this->SphereCache,
+    this->CentroidCache, this->GradientCache, this->NeighborCache, this->NeighborFaceCache);
 }
 
 const std::vector<int32_t>& PreparedMesh::Neighbors() const

@@ -18,6 +18,12 @@ class vtkDataArray;
 
 namespace tetflow
 {
+/** Bytes held by vectors (their capacity). */
+template <typename... V>
+size_t VectorBytes(const V&... v)
+{
+  return (size_t(0) + ... + (v.capacity() * sizeof(typename V::value_type)));
+}
 
 struct PreparedMesh
 {
@@ -45,7 +51,9 @@ struct PreparedMesh
   const std::vector<double>& Centroids() const;      // x, y, z per tet
   /** The gradient of the linear scalar in each tet (3 per tet; zero for
    *  cell scalars and flat tets). */
-  const std::vector<double>& ScalarGradients() const;
+  const std::vector<float>& ScalarGradients() const;
+  /** Bytes held by the arrays and caches. */
+  size_t MemoryBytes() const;
   /** Neighbour across the face opposite vertex k (4 per tet), -1 on the
    *  boundary or where more than two tetrahedra share a face. */
   const std::vector<int32_t>& Neighbors() const;
@@ -61,7 +69,7 @@ private:
   mutable std::mutex Lock;
   mutable std::vector<double> SphereCache;
   mutable std::vector<double> CentroidCache;
-  mutable std::vector<double> GradientCache;
+  mutable std::vector<float> GradientCache;
   mutable std::vector<int32_t> NeighborCache;
   mutable std::vector<uint8_t> NeighborFaceCache;
   mutable vtkIdType ViolationCache = -1;

@@ -83,7 +83,7 @@ void FacePlane(const double* a, const double* b, const double* c, const double* 
   den.Y = n[0] * rf.D[0][2] + n[1] * rf.D[1][2] + n[2] * rf.D[2][2];
 }
 
-void SetupTet(const PreparedMesh& mesh, const double* gradients, vtkIdType tet, const RayFrame& rf, TetSetup& ts)
+void SetupTet(const PreparedMesh& mesh, const float* gradients, vtkIdType tet, const RayFrame& rf, TetSetup& ts)
 {
   const int32_t* v = &mesh.Tets[4 * tet];
   const double* p[4] = { &mesh.Points[3 * v[0]], &mesh.Points[3 * v[1]], &mesh.Points[3 * v[2]],
@@ -93,7 +93,7 @@ void SetupTet(const PreparedMesh& mesh, const double* gradients, vtkIdType tet, 
     FacePlane(p[(m + 1) % 4], p[(m + 2) % 4], p[(m + 3) % 4], p[m], rf, ts.Num[m], ts.Den[m]);
   }
   // The scalar: s0 at p0 plus the (view-independent, cached) gradient.
-  const double* g = &gradients[3 * tet];
+  const double g[3] = { gradients[3 * tet], gradients[3 * tet + 1], gradients[3 * tet + 2] };
   const double s0 = mesh.CellScalars ? mesh.Scalars[tet] : mesh.Scalars[v[0]];
   ts.S.C = s0 + g[0] * (rf.O[0][0] - p[0][0]) + g[1] * (rf.O[1][0] - p[0][1]) +
     g[2] * (rf.O[2][0] - p[0][2]);
@@ -116,7 +116,7 @@ struct ThreadStats
 struct TileContext
 {
   const PreparedMesh* Mesh;
-  const double* Gradients;  // 3 per tet
+  const float* Gradients;  // 3 per tet
   const RayFrame* Frame;
   const double* Screen;
   const int32_t* PixelBox;
@@ -495,6 +495,13 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
   vtkSMPTools::Sort(this->Constraints.begin(), this->Constraints.end());
   this->Constraints.erase(
     std::unique(this->Constraints.begin(), this->Constraints.end()), this->Constraints.end());
+}
+
+size_t ProjectedTetrahedraRasterizer::MemoryBytes() const
+{
+  return VectorBytes(this->Constraints, this->HitStart, this->Screen, this->NearClip, this->FarClip,
+    this->Order, this->PixelBox, this->Clipped, this->TileStart, this->TileItems, this->ChunkCount,
+    this->RayLength, this->MinT, this->MaxT);
 }
 
 bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const TransferFunction& tf,

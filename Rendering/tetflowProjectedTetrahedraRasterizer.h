@@ -65,6 +65,8 @@ public:
     float* rgba, FrameStatistics& stats, std::string& error, const double* clipBox = nullptr);
 
   int TileSize = 64;
+  /** Bytes held by the per-frame buffers (kept between frames). */
+  size_t MemoryBytes() const;
   /** Called on the calling thread between stages, with the fraction done. */
   std::function<void(double)> Progress;
 

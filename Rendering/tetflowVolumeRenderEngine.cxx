@@ -124,6 +124,24 @@ bool VolumeRenderEngine::PreparePartition(std::string& error)
   return true;
 }
 
+size_t VolumeRenderEngine::MemoryBytes() const
+{
+  size_t bytes = this->Prepared->MemoryBytes() + this->Rasterizer.MemoryBytes() + VectorBytes(this->Layers);
+  for (int m = 1; m < 4; ++m)
+  {
+    bytes += this->Sorts[m]->MemoryBytes();
+  }
+  for (const auto& board : this->Boards)
+  {
+    bytes += board->Mesh->MemoryBytes() + board->Rasterizer.MemoryBytes();
+    for (int m = 1; m < 4; ++m)
+    {
+      bytes += board->Sorts[m]->MemoryBytes();
+    }
+  }
+  return bytes;
+}
+
 int VolumeRenderEngine::SortFor(const PreparedMesh& mesh, std::string& reason) const
 {
   if (this->Method != SortMethod::Automatic)

@@ -85,6 +85,9 @@ public:
   FrameStatistics Stats;
   std::string SortReason;  // why the automatic choice was made
   const PreparedMesh& Mesh() const { return *this->Prepared; }
+  /** Bytes held between frames: prepared meshes, caches, sorts, per-frame
+   *  buffers and board layers (not the preprocessed input). */
+  size_t MemoryBytes() const;
   /** Progress of a frame, 0..1, reported between its stages. */
   void SetProgress(std::function<void(double)> progress) { this->Rasterizer.Progress = progress; }
 

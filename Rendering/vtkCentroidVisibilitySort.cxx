@@ -33,6 +33,12 @@ void vtkCentroidVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mesh,
   this->NumberOfCycleBreaks = 0;
 }
 
+size_t vtkCentroidVisibilitySort::MemoryBytes() const
+{
+  size_t bytes = this->Superclass::MemoryBytes() + tetflow::VectorBytes(this->Keys);
+  return bytes;
+}
+
 void vtkCentroidVisibilitySort::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

@@ -23,6 +23,9 @@ public:
 
   void ComputeOrder(const tetflow::PreparedMesh& mesh, const tetflow::ViewPoint& view,
     std::vector<int32_t>& frontToBack) override;
+#ifndef __VTK_WRAP__
+  size_t MemoryBytes() const override;
+#endif
 
 protected:
   vtkCentroidVisibilitySort() = default;

@@ -41,6 +41,12 @@ void vtkCircumsphereVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& me
   this->NumberOfCycleBreaks = 0;
 }
 
+size_t vtkCircumsphereVisibilitySort::MemoryBytes() const
+{
+  size_t bytes = this->Superclass::MemoryBytes() + tetflow::VectorBytes(this->Keys);
+  return bytes;
+}
+
 void vtkCircumsphereVisibilitySort::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

@@ -493,6 +493,15 @@ double vtkCompositionNetworkImageFilter::GetFrameTime()
 {
   return this->Engine->Stats.TotalSeconds;
 }
+vtkIdType vtkCompositionNetworkImageFilter::GetRendererMemory()
+{
+  return static_cast<vtkIdType>(this->Engine->MemoryBytes());
+}
+vtkIdType vtkCompositionNetworkImageFilter::GetPreprocessedMeshMemory()
+{
+  vtkDataObject* tets = this->GetPreprocessor()->GetOutputDataObject(0);
+  return tets ? 1024 * static_cast<vtkIdType>(tets->GetActualMemorySize()) : 0;
+}
 const char* vtkCompositionNetworkImageFilter::GetSortName()
 {
   this->SortNameCache = this->Engine->Stats.SortName;

@@ -223,6 +223,11 @@ public:
   bool GetLayer(int board, vtkImageData* image);
   /** Time of the last preprocessing (step I), seconds; 0 when cached. */
   vtkGetMacro(PreprocessTime, double);
+  /** Bytes the renderer holds between frames (prepared meshes and their
+   *  caches, the sorts, per-frame buffers, board layers), and those of
+   *  step I's tetrahedral copy of the input. */
+  vtkIdType GetRendererMemory();
+  vtkIdType GetPreprocessedMeshMemory();
   ///@}
 
   /** The preprocessor of step I (for its counts of degenerate tets etc.). */

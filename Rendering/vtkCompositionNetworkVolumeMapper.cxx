@@ -227,6 +227,15 @@ vtkIdType vtkCompositionNetworkVolumeMapper::GetNumberOfFragments()
 {
   return this->Engine->Stats.Fragments;
 }
+vtkIdType vtkCompositionNetworkVolumeMapper::GetRendererMemory()
+{
+  return static_cast<vtkIdType>(this->Engine->MemoryBytes());
+}
+vtkIdType vtkCompositionNetworkVolumeMapper::GetPreprocessedMeshMemory()
+{
+  vtkDataObject* tets = this->Preprocessor->GetOutputDataObject(0);
+  return tets ? 1024 * static_cast<vtkIdType>(tets->GetActualMemorySize()) : 0;
+}
 double vtkCompositionNetworkVolumeMapper::GetFrameTime()
 {
   return this->Engine->Stats.TotalSeconds;

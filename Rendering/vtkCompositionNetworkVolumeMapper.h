@@ -62,6 +62,9 @@ public:
   vtkIdType GetClassCount(int projectionClass);
   vtkIdType GetNumberOfFragments();
   double GetFrameTime();
+  /** Bytes held between frames, as vtkCompositionNetworkImageFilter's. */
+  vtkIdType GetRendererMemory();
+  vtkIdType GetPreprocessedMeshMemory();
   const char* GetSortName();
   ///@}
 

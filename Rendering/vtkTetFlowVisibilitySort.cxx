@@ -97,6 +97,12 @@ vtkIdTypeArray* vtkTetFlowVisibilitySort::GetNextCells()
   return this->Cells;
 }
 
+size_t vtkTetFlowVisibilitySort::MemoryBytes() const
+{
+  const tetflow::RadixSortScratch& r = *this->RadixScratch;
+  return tetflow::VectorBytes(r.Key, r.Key2, r.Order2, r.Count, this->Order) + this->Mesh->MemoryBytes();
+}
+
 void vtkTetFlowVisibilitySort::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

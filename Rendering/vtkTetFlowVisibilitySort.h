@@ -72,6 +72,8 @@ public:
   }
   /** Whether ComputeOrder() honours SetRayConstraints(). */
   virtual bool UsesRayConstraints() const { return false; }
+  /** Bytes held by the sort's buffers (kept between frames). */
+  virtual size_t MemoryBytes() const;
 #endif
 
   /** The view point of a camera, in the coordinates of a model whose

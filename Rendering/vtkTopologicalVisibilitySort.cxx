@@ -332,6 +332,16 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
   }
 }
 
+size_t vtkTopologicalVisibilitySort::MemoryBytes() const
+{
+  size_t bytes = this->Superclass::MemoryBytes() + tetflow::VectorBytes(this->KahnCells, this->Side, this->Keys, this->ByKey, this->Visit, this->ExtraNextStart, this->ExtraNext, this->ExtraPrevStart, this->ExtraPrev);
+  for (const auto& level : this->ReadyBits)
+  {
+    bytes += tetflow::VectorBytes(level);
+  }
+  return bytes;
+}
+
 void vtkTopologicalVisibilitySort::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

@@ -43,6 +43,7 @@ public:
   void ComputeOrder(const tetflow::PreparedMesh& mesh, const tetflow::ViewPoint& view,
     std::vector<int32_t>& frontToBack) override;
 #ifndef __VTK_WRAP__
+  size_t MemoryBytes() const override;
   bool UsesRayConstraints() const override { return true; }
 #endif
 

@@ -5,7 +5,9 @@ Each mapper renders a warm-up frame (building its view-independent caches,
 not timed), then --frames frames, each from a new view (the camera turns
 by 360/frames degrees), timed around vtkRenderWindow::Render.  Reported:
 seconds per frame, the ratio of each VTK mapper's time to TetFlow's,
-tetrahedra per second, and TetFlow's fragments per tetrahedron.
+tetrahedra per second, and TetFlow's fragments per tetrahedron and memory
+per tetrahedron beyond the input (the renderer's tables and buffers + step
+I's tetrahedral copy).
 """
 
 import json
@@ -121,7 +123,11 @@ def time_mapper(kind, tets, prop, size, frames):
     result = {"seconds_per_frame": sum(times) / len(times), "median_seconds": times[len(times) // 2],
               "frames": frames}
     if kind == "tetflow":
-        result["fragments_per_tet"] = fragments / frames / max(1, tets.GetNumberOfCells())
+        n = max(1, tets.GetNumberOfCells())
+        result["fragments_per_tet"] = fragments / frames / n
+        # Beyond the input: the renderer's tables and buffers, and step I's copy.
+        result["renderer_bytes_per_tet"] = mapper.GetRendererMemory() / n
+        result["preprocessed_bytes_per_tet"] = mapper.GetPreprocessedMeshMemory() / n
     return result
 
 
@@ -355,9 +361,12 @@ def cmd_bench(args):
 
 def print_row(row):
     print("%s: %d tetrahedra at %dx%d" % (row["dataset"], row["tetrahedra"], row["size"][0], row["size"][1]))
-    print("  %-10s %12s %14s %16s %10s" % ("mapper", "s/frame", "x TetFlow time", "tets/s", "frags/tet"))
+    print("  %-10s %12s %14s %16s %10s %16s" % ("mapper", "s/frame", "x TetFlow time", "tets/s", "frags/tet",
+                                               "bytes/tet"))
     for kind, r in row["mappers"].items():
-        print("  %-10s %12.4f %14.2f %16.0f %10s" % (
+        print("  %-10s %12.4f %14.2f %16.0f %10s %16s" % (
             kind, r["seconds_per_frame"], r.get("time_vs_tetflow", float("nan")), r["tets_per_second"],
-            "%.1f" % r["fragments_per_tet"] if "fragments_per_tet" in r else "-"))
+            "%.1f" % r["fragments_per_tet"] if "fragments_per_tet" in r else "-",
+            "%.0f + %.0f" % (r["renderer_bytes_per_tet"], r["preprocessed_bytes_per_tet"])
+            if "renderer_bytes_per_tet" in r else "-"))
     sys.stdout.flush()
