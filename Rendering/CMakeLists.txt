@@ -23,6 +23,7 @@ set(private_headers
   tetflowRadixSort.h
   tetflowRaySegmentIntegral.h
   tetflowScanConversion.h
+  tetflowScanSetup.h
   tetflowTransferFunction.h
   tetflowVolumeRenderEngine.h)
 
@@ -37,6 +38,9 @@ if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   vtk_module_compile_options(TetFlow::Rendering PRIVATE -fno-math-errno -fno-semantic-interposition)
 endif ()
 
-# The scan conversion's scalar and AVX2 kernels find the same fragments
-# only if neither fuses a multiply and an add.
-set_source_files_properties(tetflowScanConversion.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# The scalar and AVX2 kernels of the scan conversion and of its set-up give
+# the same bits only if neither fuses a multiply and an add.
+if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(tetflowScanConversion.cxx tetflowProjectedTetrahedraRasterizer.cxx
+    PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi")
+endif ()

@@ -2,6 +2,7 @@
 #include "tetflowFragmentBatch.h"
 #include "tetflowPreparedMesh.h"
 #include "tetflowScanConversion.h"
+#include "tetflowScanSetup.h"
 
 #include "vtkCamera.h"
 #include "vtkMatrix4x4.h"
@@ -42,67 +43,6 @@ struct Affine
   double operator()(double i, double j) const { return (C + Y * j) + X * i; }
 };
 
-// The view: pixel (i, j)'s ray is o(i, j) + t d(i, j), t in [0, 1] from the
-// near to the far plane, both affine in (i, j), in model coordinates.
-struct RayFrame
-{
-  double O[3][3];  // [axis][C, X, Y]
-  double D[3][3];
-  bool Parallel;
-};
-
-// What one tetrahedron needs per pixel: the four face planes as
-// (numerator, denominator) of t, and the scalar s = S + t T along the ray.
-struct TetSetup
-{
-  Affine Num[4], Den[4];
-  Affine S, T;
-};
-
-// The plane of face (a, b, c), its normal pointing away from the opposite
-// vertex o, as the ray parameter t = num / den of its crossing with the
-// pixel's ray (num = n.(a - o(i, j)), den = n.d(i, j), both affine).
-void FacePlane(const double* a, const double* b, const double* c, const double* o, const RayFrame& rf,
-  Affine& num, Affine& den)
-{
-  const double ab[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-  const double ac[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-  double n[3] = { ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2],
-    ab[0] * ac[1] - ab[1] * ac[0] };
-  if (n[0] * (o[0] - a[0]) + n[1] * (o[1] - a[1]) + n[2] * (o[2] - a[2]) > 0.0)
-  {
-    n[0] = -n[0];
-    n[1] = -n[1];
-    n[2] = -n[2];
-  }
-  num.C = n[0] * (a[0] - rf.O[0][0]) + n[1] * (a[1] - rf.O[1][0]) + n[2] * (a[2] - rf.O[2][0]);
-  num.X = -(n[0] * rf.O[0][1] + n[1] * rf.O[1][1] + n[2] * rf.O[2][1]);
-  num.Y = -(n[0] * rf.O[0][2] + n[1] * rf.O[1][2] + n[2] * rf.O[2][2]);
-  den.C = n[0] * rf.D[0][0] + n[1] * rf.D[1][0] + n[2] * rf.D[2][0];
-  den.X = n[0] * rf.D[0][1] + n[1] * rf.D[1][1] + n[2] * rf.D[2][1];
-  den.Y = n[0] * rf.D[0][2] + n[1] * rf.D[1][2] + n[2] * rf.D[2][2];
-}
-
-void SetupTet(const PreparedMesh& mesh, const float* gradients, vtkIdType tet, const RayFrame& rf, TetSetup& ts)
-{
-  const int32_t* v = &mesh.Tets[4 * tet];
-  const double* p[4] = { &mesh.Points[3 * v[0]], &mesh.Points[3 * v[1]], &mesh.Points[3 * v[2]],
-    &mesh.Points[3 * v[3]] };
-  for (int m = 0; m < 4; ++m)
-  {
-    FacePlane(p[(m + 1) % 4], p[(m + 2) % 4], p[(m + 3) % 4], p[m], rf, ts.Num[m], ts.Den[m]);
-  }
-  // The scalar: s0 at p0 plus the (view-independent, cached) gradient.
-  const double g[3] = { gradients[3 * tet], gradients[3 * tet + 1], gradients[3 * tet + 2] };
-  const double s0 = mesh.CellScalars ? mesh.Scalars[tet] : mesh.Scalars[v[0]];
-  ts.S.C = s0 + g[0] * (rf.O[0][0] - p[0][0]) + g[1] * (rf.O[1][0] - p[0][1]) +
-    g[2] * (rf.O[2][0] - p[0][2]);
-  ts.S.X = g[0] * rf.O[0][1] + g[1] * rf.O[1][1] + g[2] * rf.O[2][1];
-  ts.S.Y = g[0] * rf.O[0][2] + g[1] * rf.O[1][2] + g[2] * rf.O[2][2];
-  ts.T.C = g[0] * rf.D[0][0] + g[1] * rf.D[1][0] + g[2] * rf.D[2][0];
-  ts.T.X = g[0] * rf.D[0][1] + g[1] * rf.D[1][1] + g[2] * rf.D[2][1];
-  ts.T.Y = g[0] * rf.D[0][2] + g[1] * rf.D[1][2] + g[2] * rf.D[2][2];
-}
 
 struct ThreadStats
 {
@@ -169,89 +109,156 @@ int ProjectionClass(const Vec2 q[4])
   return 0;
 }
 
-// The tetrahedron's planes and scalar over the rectangle [x0, x1] x [y0, y1]
-// in the scan conversion's float form: relative to the corner (x0, y0) and
-// to TRef, the ray parameter of the centroid on the rectangle's middle ray,
-// each face's (numerator, denominator) scaled by a power of two to below 2
-// (t is their ratio).  False where the view arithmetic overflowed (absurd coordinates).
-bool MakeScanSetup(const PreparedMesh& mesh, vtkIdType tet, const RayFrame& rf, const TetSetup& ts,
-  const double* screen, bool clipped, int x0, int y0, int x1, int y1, ScanSetup& out)
+// The scan setups of up to four items of a tile (the tetrahedra's pixel
+// rectangles within it); false for those whose view arithmetic overflowed.
+struct ItemSetup
 {
-  const int32_t* v = &mesh.Tets[4 * tet];
-  out.HasSilhouette = !clipped;
-  for (int k = 0; k < 4; ++k)
-  {
-    out.Q[k][0] = screen[2 * v[k]];
-    out.Q[k][1] = screen[2 * v[k] + 1];
-    out.HasSilhouette = out.HasSilhouette && std::abs(out.Q[k][0]) < 1e9 && std::abs(out.Q[k][1]) < 1e9;
-  }
-  const double ic = 0.5 * (x0 + x1), jc = 0.5 * (y0 + y1);
-  double od = 0.0, dd = 0.0;
-  for (int d = 0; d < 3; ++d)
-  {
-    const double c = 0.25 * (mesh.Points[3 * v[0] + d] + mesh.Points[3 * v[1] + d] +
-                              mesh.Points[3 * v[2] + d] + mesh.Points[3 * v[3] + d]);
-    const double o = rf.O[d][0] + rf.O[d][1] * ic + rf.O[d][2] * jc;
-    const double dir = rf.D[d][0] + rf.D[d][1] * ic + rf.D[d][2] * jc;
-    od += (c - o) * dir;
-    dd += dir * dir;
-  }
-  const double tref = od / dd;
-  if (!std::isfinite(tref))
-  {
-    return false;
-  }
-  out.X0 = x0;
-  out.Y0 = y0;
-  out.X1 = x1;
-  out.Y1 = y1;
-  out.TRef = static_cast<float>(tref);
-  const double tr = out.TRef;  // what the kernel subtracts from MinT and MaxT
+  int32_t Tet;
+  int X0, Y0, X1, Y1;
+};
+
+TETFLOW_ALWAYS_INLINE void FillScanSetup(const double* planes, int stride, int lane, ScanSetup& out)
+{
+  // planes: Num[4][3], Den[4][3], S[3], T[3], TRef, each `stride` lanes apart.
+  int k = 0;
   for (int m = 0; m < 4; ++m)
   {
-    const Affine& num = ts.Num[m];
-    const Affine& den = ts.Den[m];
-    const double den0 = den(x0, y0);
-    const double f[6] = { num(x0, y0) - tr * den0, num.X - tr * den.X, num.Y - tr * den.Y, den0, den.X,
-      den.Y };
-    double largest = 0.0;
-    for (const double c : f)
-    {
-      largest = std::max(largest, std::abs(c));
-    }
-    if (!(largest > 0.0 && largest < std::numeric_limits<double>::infinity()))
-    {
-      return false;
-    }
-    // A power of two (exact, and no division): largest * scale in [1, 2).
-    uint64_t bits;
-    std::memcpy(&bits, &largest, sizeof(bits));
-    const uint64_t exponent = bits >> 52;  // biased; largest is finite and > 0
-    double scale = 1.0 / largest;          // (a denormal largest: rare)
-    if (exponent > 0 && exponent < 2046)
-    {
-      bits = (2046 - exponent) << 52;
-      std::memcpy(&scale, &bits, sizeof(scale));
-    }
     for (int c = 0; c < 3; ++c)
     {
-      out.Num[m][c] = static_cast<float>(f[c] * scale);
-      out.Den[m][c] = static_cast<float>(f[c + 3] * scale);
+      out.Num[m][c] = static_cast<float>(planes[(k++) * stride + lane]);
     }
   }
-  const double s[6] = { ts.S(x0, y0) + tr * ts.T(x0, y0), ts.S.X + tr * ts.T.X, ts.S.Y + tr * ts.T.Y,
-    ts.T(x0, y0), ts.T.X, ts.T.Y };
+  for (int m = 0; m < 4; ++m)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      out.Den[m][c] = static_cast<float>(planes[(k++) * stride + lane]);
+    }
+  }
   for (int c = 0; c < 3; ++c)
   {
-    if (!(std::abs(s[c]) < 1e30 && std::abs(s[c + 3]) < 1e30))
-    {
-      return false;
-    }
-    out.S[c] = static_cast<float>(s[c]);
-    out.T[c] = static_cast<float>(s[c + 3]);
+    out.S[c] = static_cast<float>(planes[(k++) * stride + lane]);
   }
-  return true;
+  for (int c = 0; c < 3; ++c)
+  {
+    out.T[c] = static_cast<float>(planes[(k++) * stride + lane]);
+  }
+  out.TRef = static_cast<float>(planes[k * stride + lane]);
 }
+
+// The inputs of up to four items, lane by lane: vertices, the scalar at
+// the first, its gradient, the rectangle's corner and middle.
+struct LaneInputs
+{
+  double P[4][3][4], S0[4], G[3][4], X0[4], Y0[4], IC[4], JC[4];
+};
+
+void GatherInputs(const TileContext& ctx, const ItemSetup* items, int lanes, LaneInputs& in)
+{
+  for (int lane = 0; lane < lanes; ++lane)
+  {
+    const ItemSetup& it = items[lane];
+    const int32_t* v = &ctx.Mesh->Tets[4 * it.Tet];
+    for (int k = 0; k < 4; ++k)
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        in.P[k][d][lane] = ctx.Mesh->Points[3 * v[k] + d];
+      }
+    }
+    in.S0[lane] = ctx.Mesh->CellScalars ? ctx.Mesh->Scalars[it.Tet] : ctx.Mesh->Scalars[v[0]];
+    for (int d = 0; d < 3; ++d)
+    {
+      in.G[d][lane] = ctx.Gradients[3 * it.Tet + d];
+    }
+    in.X0[lane] = it.X0;
+    in.Y0[lane] = it.Y0;
+    in.IC[lane] = 0.5 * (it.X0 + it.X1);
+    in.JC[lane] = 0.5 * (it.Y0 + it.Y1);
+  }
+}
+
+// PlaneValues values per lane, value k of lane l at planes[k * lanes + l]:
+// Num[4][3], Den[4][3], S[3], T[3], TRef.
+constexpr int PlaneValues = 31;
+
+template <typename R, typename Store>
+TETFLOW_ALWAYS_INLINE void StorePlanes(const ScanPlanes<R>& out, Store store)
+{
+  int k = 0;
+  for (int m = 0; m < 4; ++m)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      store(k++, out.Num[m][c]);
+    }
+  }
+  for (int m = 0; m < 4; ++m)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      store(k++, out.Den[m][c]);
+    }
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    store(k++, out.S[c]);
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    store(k++, out.T[c]);
+  }
+  store(k, out.TRef);
+}
+
+bool SetupOne(const TileContext& ctx, const ItemSetup& item, double* planes)
+{
+  LaneInputs in;
+  GatherInputs(ctx, &item, 1, in);
+  double p[4][3], g[3];
+  for (int k = 0; k < 4; ++k)
+  {
+    for (int d = 0; d < 3; ++d)
+    {
+      p[k][d] = in.P[k][d][0];
+    }
+  }
+  for (int d = 0; d < 3; ++d)
+  {
+    g[d] = in.G[d][0];
+  }
+  ScanPlanes<double> out;
+  const bool valid = ComputeScanPlanes<double>(
+    *ctx.Frame, p, in.S0[0], g, in.X0[0], in.Y0[0], in.IC[0], in.JC[0], out);
+  StorePlanes(out, [planes](int k, double x) { planes[k] = x; });
+  return valid;
+}
+
+#ifdef TETFLOW_SETUP_AVX2
+// Four items at once; returns the mask of the valid lanes.
+TETFLOW_AVX2_TARGET int SetupFour(const TileContext& ctx, const ItemSetup* items, double* planes)
+{
+  LaneInputs in;
+  GatherInputs(ctx, items, 4, in);
+  Lanes4 p[4][3], g[3];
+  for (int k = 0; k < 4; ++k)
+  {
+    for (int d = 0; d < 3; ++d)
+    {
+      p[k][d] = _mm256_loadu_pd(in.P[k][d]);
+    }
+  }
+  for (int d = 0; d < 3; ++d)
+  {
+    g[d] = _mm256_loadu_pd(in.G[d]);
+  }
+  ScanPlanes<Lanes4> out;
+  const Lanes4 valid = ComputeScanPlanes<Lanes4>(*ctx.Frame, p, _mm256_loadu_pd(in.S0), g,
+    _mm256_loadu_pd(in.X0), _mm256_loadu_pd(in.Y0), _mm256_loadu_pd(in.IC), _mm256_loadu_pd(in.JC), out);
+  StorePlanes(out, [planes](int k, Lanes4 x) TETFLOW_AVX2_TARGET { _mm256_storeu_pd(planes + 4 * k, x.V); });
+  return _mm256_movemask_pd(valid.V);
+}
+#endif
 
 struct TileWorker
 {
@@ -261,8 +268,7 @@ struct TileWorker
   {
     ThreadStats& st = this->Stats.Local();
     const TileContext& ctx = this->Ctx;
-    TetSetup ts;
-    ScanSetup scan;
+    const bool vector = FragmentBatchUsesAVX2();
     for (vtkIdType tile = begin; tile < end; ++tile)
     {
       const int tx = static_cast<int>(tile % ctx.TilesX);
@@ -271,53 +277,96 @@ struct TileWorker
       const int x1 = std::min(ctx.Width, x0 + ctx.TileSize) - 1;
       const int y1 = std::min(ctx.Height, y0 + ctx.TileSize) - 1;
       const int32_t first = ctx.TileStart[tile], last = ctx.TileStart[tile + 1];
-      for (int32_t item = first; item < last; ++item)
+      // Four items at a time: their set-ups together (in AVX2), then each
+      // scan-converted in the tile's order.
+      for (int32_t item = first; item < last; item += 4)
       {
         // The items are in visibility order, scattered over the mesh's
         // arrays: fetch ahead, the connectivity first, then the vertices.
-        if (item + 16 < last)
+        for (int32_t ahead = item + 16; ahead < std::min(last, item + 20); ++ahead)
         {
-          const int32_t ahead = ctx.TileItems[item + 16];
-          __builtin_prefetch(&ctx.Mesh->Tets[4 * ahead]);
-          __builtin_prefetch(&ctx.PixelBox[4 * ahead]);
+          __builtin_prefetch(&ctx.Mesh->Tets[4 * ctx.TileItems[ahead]]);
+          __builtin_prefetch(&ctx.PixelBox[4 * ctx.TileItems[ahead]]);
         }
-        if (item + 8 < last)
+        for (int32_t ahead = item + 8; ahead < std::min(last, item + 12); ++ahead)
         {
-          const int32_t* w = &ctx.Mesh->Tets[4 * ctx.TileItems[item + 8]];
+          const int32_t* w = &ctx.Mesh->Tets[4 * ctx.TileItems[ahead]];
           for (int k = 0; k < 4; ++k)
           {
             __builtin_prefetch(&ctx.Mesh->Points[3 * w[k]]);
             __builtin_prefetch(&ctx.Screen[2 * w[k]]);
           }
         }
-        const int32_t tet = ctx.TileItems[item];
-        const int32_t* box = &ctx.PixelBox[4 * tet];
-        // Steps III-VI over the tetrahedron's pixels within this tile.
-        SetupTet(*ctx.Mesh, ctx.Gradients, tet, *ctx.Frame, ts);
-        if (MakeScanSetup(*ctx.Mesh, tet, *ctx.Frame, ts, ctx.Screen, ctx.Clipped[tet] != 0,
-              std::max(x0, box[0]), std::max(y0, box[1]), std::min(x1, box[2]), std::min(y1, box[3]), scan))
+        const int lanes = std::min<int32_t>(4, last - item);
+        ItemSetup items[4];
+        for (int lane = 0; lane < 4; ++lane)
         {
-          st.Fragments += ScanConvert(scan, ctx.Target, st.Scratch, st.Batch);
+          // (A short last group repeats its last item.)
+          const int32_t tet = ctx.TileItems[item + std::min(lane, lanes - 1)];
+          const int32_t* box = &ctx.PixelBox[4 * tet];
+          items[lane] = { tet, std::max(x0, box[0]), std::max(y0, box[1]), std::min(x1, box[2]),
+            std::min(y1, box[3]) };
         }
-        if (box[0] / ctx.TileSize != tx || box[1] / ctx.TileSize != ty)
+        alignas(32) double planes[4 * PlaneValues];
+        int valid = 0, stride = 4;
+#ifdef TETFLOW_SETUP_AVX2
+        if (vector)
         {
-          continue;  // counted in the tile of its first pixel
+          valid = SetupFour(ctx, items, planes);
         }
-        if (ctx.Clipped[tet])
+        else
+#endif
         {
-          ++st.ClassCounts[0];
-          continue;
+          stride = 1;
+          for (int lane = 0; lane < lanes; ++lane)
+          {
+            valid |= SetupOne(ctx, items[lane], planes + PlaneValues * lane) << lane;
+          }
         }
-        const int32_t* v = &ctx.Mesh->Tets[4 * tet];
-        Vec2 q[4];
-        for (int k = 0; k < 4; ++k)
+        for (int lane = 0; lane < lanes; ++lane)
         {
-          q[k] = { ctx.Screen[2 * v[k]], ctx.Screen[2 * v[k] + 1] };
+          const ItemSetup& it = items[lane];
+          const int32_t* v = &ctx.Mesh->Tets[4 * it.Tet];
+          const bool clipped = ctx.Clipped[it.Tet] != 0;
+          if (valid & (1 << lane))
+          {
+            // Steps III-VI over the tetrahedron's pixels within this tile.
+            ScanSetup scan;
+            FillScanSetup(stride == 4 ? planes : planes + PlaneValues * lane, stride, stride == 4 ? lane : 0, scan);
+            scan.X0 = it.X0;
+            scan.Y0 = it.Y0;
+            scan.X1 = it.X1;
+            scan.Y1 = it.Y1;
+            scan.HasSilhouette = !clipped;
+            for (int k = 0; k < 4; ++k)
+            {
+              scan.Q[k][0] = ctx.Screen[2 * v[k]];
+              scan.Q[k][1] = ctx.Screen[2 * v[k] + 1];
+              scan.HasSilhouette =
+                scan.HasSilhouette && std::abs(scan.Q[k][0]) < 1e9 && std::abs(scan.Q[k][1]) < 1e9;
+            }
+            st.Fragments += ScanConvert(scan, ctx.Target, st.Scratch, st.Batch);
+          }
+          const int32_t* box = &ctx.PixelBox[4 * it.Tet];
+          if (box[0] / ctx.TileSize != tx || box[1] / ctx.TileSize != ty)
+          {
+            continue;  // counted in the tile of its first pixel
+          }
+          if (clipped)
+          {
+            ++st.ClassCounts[0];
+            continue;
+          }
+          Vec2 q[4];
+          for (int k = 0; k < 4; ++k)
+          {
+            q[k] = { ctx.Screen[2 * v[k]], ctx.Screen[2 * v[k] + 1] };
+          }
+          static const int trianglesOfClass[5] = { 0, 3, 4, 2, 1 };
+          const int cls = ProjectionClass(q);
+          ++st.ClassCounts[cls];
+          st.Triangles += trianglesOfClass[cls];
         }
-        static const int trianglesOfClass[5] = { 0, 3, 4, 2, 1 };
-        const int cls = ProjectionClass(q);
-        ++st.ClassCounts[cls];
-        st.Triangles += trianglesOfClass[cls];
       }
     }
     st.Batch.Flush(*ctx.Target.TF, ctx.Target.RGBA);
@@ -383,9 +432,10 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
         {
           continue;
         }
-        Affine num, den;
-        FacePlane(&mesh.Points[3 * f[0]], &mesh.Points[3 * f[1]], &mesh.Points[3 * f[2]],
-          &mesh.Points[3 * v[k]], rf, num, den);
+        double nc[3], dc[3];
+        FacePlaneOf<double>(&mesh.Points[3 * f[0]], &mesh.Points[3 * f[1]], &mesh.Points[3 * f[2]],
+          &mesh.Points[3 * v[k]], rf, nc, dc);
+        const Affine num{ nc[0], nc[1], nc[2] }, den{ dc[0], dc[1], dc[2] };
         if (area < 0.0)
         {
           std::swap(q[1], q[2]);
