@@ -20,13 +20,46 @@ constexpr float Opaque = 0.9999999f;
 // projection is known, within its convex hull, whose intersection with a
 // row is spanned by the crossings of the six vertex-to-vertex segments
 // (the hull's edges are among them, and every crossing lies in the hull).
-// Both kernels test the same list, so they find the same fragments (the
-// AVX2 kernel inlines this function to compile it with its own
-// instructions; the arithmetic is the same).
+// A segment crosses row y if y is within its ends' y; at x = u + (y - u_y)
+// slope (a horizontal one: both ends).  The scalar and AVX2 versions do the
+// same arithmetic, so both kernels test the same list and find the same
+// fragments.
+struct Segments
+{
+  double Low[6], High[6], X[6], Y[6], Slope[6], Other[6];  // Other: the far end's x if horizontal
+  int Count = 0;
+};
+
 #if defined(__GNUC__) || defined(__clang__)
 __attribute__((always_inline))
 #endif
-inline int CandidatePixels(const ScanSetup& p, int width, ScanScratch& scratch)
+inline void SilhouetteSegments(const ScanSetup& p, Segments& seg)
+{
+  seg.Count = 0;
+  for (int a = 0; a < 4; ++a)
+  {
+    for (int b = a + 1; b < 4; ++b)
+    {
+      const bool flip = p.Q[b][1] < p.Q[a][1];
+      const double* u = p.Q[flip ? b : a];
+      const double* v = p.Q[flip ? a : b];
+      if (v[1] < p.Y0 || u[1] > p.Y1)
+      {
+        continue;  // crosses no row of the rectangle
+      }
+      const int k = seg.Count++;
+      const bool horizontal = u[1] == v[1];
+      seg.Low[k] = u[1];
+      seg.High[k] = v[1];
+      seg.X[k] = u[0];
+      seg.Y[k] = u[1];
+      seg.Slope[k] = horizontal ? 0.0 : (v[0] - u[0]) / (v[1] - u[1]);
+      seg.Other[k] = horizontal ? v[0] : u[0];
+    }
+  }
+}
+
+inline void ReserveCandidates(const ScanSetup& p, ScanScratch& scratch)
 {
   const int rows = p.Y1 - p.Y0 + 1, columns = p.X1 - p.X0 + 1;
   const size_t room = static_cast<size_t>(rows) * columns + 8;
@@ -36,63 +69,41 @@ inline int CandidatePixels(const ScanSetup& p, int width, ScanScratch& scratch)
     scratch.DJ.resize(room);
     scratch.Pixel.resize(room);
   }
-  if (scratch.XMin.size() < static_cast<size_t>(rows))
-  {
-    scratch.XMin.resize(rows);
-    scratch.XMax.resize(rows);
-  }
-  double* xmin = scratch.XMin.data();
-  double* xmax = scratch.XMax.data();
-  const double lo = p.HasSilhouette ? INFINITY : static_cast<double>(p.X0);
-  const double hi = p.HasSilhouette ? -INFINITY : static_cast<double>(p.X1);
-  for (int r = 0; r < rows; ++r)
-  {
-    xmin[r] = lo;
-    xmax[r] = hi;
-  }
+}
+
+int CandidatePixels(const ScanSetup& p, int width, ScanScratch& scratch)
+{
+  ReserveCandidates(p, scratch);
+  Segments seg;
   if (p.HasSilhouette)
   {
-    for (int a = 0; a < 4; ++a)
-    {
-      for (int b = a + 1; b < 4; ++b)
-      {
-        const bool flip = p.Q[b][1] < p.Q[a][1];
-        const double* u = p.Q[flip ? b : a];
-        const double* v = p.Q[flip ? a : b];
-        const int r0 = std::max(p.Y0, static_cast<int>(std::ceil(u[1]))) - p.Y0;
-        const int r1 = std::min(p.Y1, static_cast<int>(std::floor(v[1]))) - p.Y0;
-        if (r0 > r1)
-        {
-          continue;
-        }
-        if (u[1] == v[1])
-        {
-          // A horizontal segment on row r0 (== r1).
-          xmin[r0] = std::min({ xmin[r0], u[0], v[0] });
-          xmax[r0] = std::max({ xmax[r0], u[0], v[0] });
-          continue;
-        }
-        const double slope = (v[0] - u[0]) / (v[1] - u[1]);
-        for (int r = r0; r <= r1; ++r)
-        {
-          const double x = u[0] + ((p.Y0 + r) - u[1]) * slope;
-          xmin[r] = std::min(xmin[r], x);
-          xmax[r] = std::max(xmax[r], x);
-        }
-      }
-    }
+    SilhouetteSegments(p, seg);
   }
   int n = 0;
-  for (int r = 0; r < rows; ++r)
+  for (int j = p.Y0; j <= p.Y1; ++j)
   {
-    if (!(xmin[r] <= xmax[r]))
+    const double y = j;
+    double xmin = p.HasSilhouette ? INFINITY : static_cast<double>(p.X0);
+    double xmax = p.HasSilhouette ? -INFINITY : static_cast<double>(p.X1);
+    for (int k = 0; k < seg.Count; ++k)
+    {
+      if (y >= seg.Low[k] && y <= seg.High[k])
+      {
+        const double x = seg.X[k] + (y - seg.Y[k]) * seg.Slope[k];
+        const double lo = seg.Other[k] < x ? seg.Other[k] : x;
+        const double hi = x < seg.Other[k] ? seg.Other[k] : x;
+        xmin = lo < xmin ? lo : xmin;
+        xmax = xmax < hi ? hi : xmax;
+      }
+    }
+    if (!(xmin <= xmax))
     {
       continue;
     }
-    const int i0 = std::max(p.X0, static_cast<int>(std::ceil(xmin[r])));
-    const int i1 = std::min(p.X1, static_cast<int>(std::floor(xmax[r])));
-    const int32_t row = (p.Y0 + r) * width;
-    const float dj = static_cast<float>(r);
+    const int i0 = std::max(p.X0, static_cast<int>(std::ceil(xmin)));
+    const int i1 = std::min(p.X1, static_cast<int>(std::floor(xmax)));
+    const int32_t row = j * width;
+    const float dj = static_cast<float>(j - p.Y0);
     for (int i = i0; i <= i1; ++i, ++n)
     {
       scratch.DI[n] = static_cast<float>(i - p.X0);
@@ -185,10 +196,70 @@ TETFLOW_AVX2 inline __m256 Affine8(const float* f, __m256 di, __m256 dj)
     _mm256_mul_ps(_mm256_set1_ps(f[1]), di));
 }
 
+// CandidatePixels four rows at a time.
+TETFLOW_AVX2 int CandidatePixelsAVX2(const ScanSetup& p, int width, ScanScratch& scratch)
+{
+  ReserveCandidates(p, scratch);
+  Segments seg;
+  if (p.HasSilhouette)
+  {
+    SilhouetteSegments(p, seg);
+  }
+  const __m256d rowOffsets = _mm256_setr_pd(0, 1, 2, 3);
+  const __m256 laneOffsets = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256i laneIndex = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  int n = 0;
+  for (int j0 = p.Y0; j0 <= p.Y1; j0 += 4)
+  {
+    const __m256d y = _mm256_add_pd(_mm256_set1_pd(j0), rowOffsets);
+    __m256d xmin = _mm256_set1_pd(p.HasSilhouette ? INFINITY : static_cast<double>(p.X0));
+    __m256d xmax = _mm256_set1_pd(p.HasSilhouette ? -INFINITY : static_cast<double>(p.X1));
+    for (int k = 0; k < seg.Count; ++k)
+    {
+      const __m256d in = _mm256_and_pd(_mm256_cmp_pd(y, _mm256_set1_pd(seg.Low[k]), _CMP_GE_OQ),
+        _mm256_cmp_pd(y, _mm256_set1_pd(seg.High[k]), _CMP_LE_OQ));
+      const __m256d x = _mm256_add_pd(_mm256_set1_pd(seg.X[k]),
+        _mm256_mul_pd(_mm256_sub_pd(y, _mm256_set1_pd(seg.Y[k])), _mm256_set1_pd(seg.Slope[k])));
+      const __m256d other = _mm256_set1_pd(seg.Other[k]);
+      // (a < b ? a : b is _mm256_min_pd(a, b); a < b ? b : a is max(b, a).)
+      const __m256d lo = _mm256_min_pd(other, x), hi = _mm256_max_pd(other, x);
+      xmin = _mm256_blendv_pd(xmin, _mm256_min_pd(lo, xmin), in);
+      xmax = _mm256_blendv_pd(xmax, _mm256_max_pd(hi, xmax), in);
+    }
+    const __m256d has = _mm256_cmp_pd(xmin, xmax, _CMP_LE_OQ);
+    const __m128i i0v = _mm_max_epi32(_mm_set1_epi32(p.X0),
+      _mm256_cvttpd_epi32(_mm256_blendv_pd(_mm256_setzero_pd(), _mm256_ceil_pd(xmin), has)));
+    const __m128i i1v = _mm_min_epi32(_mm_set1_epi32(p.X1),
+      _mm256_cvttpd_epi32(_mm256_blendv_pd(_mm256_set1_pd(-1.0), _mm256_floor_pd(xmax), has)));
+    alignas(16) int32_t first[4], last[4];
+    _mm_store_si128(reinterpret_cast<__m128i*>(first), i0v);
+    _mm_store_si128(reinterpret_cast<__m128i*>(last), i1v);
+    const int hasRows = _mm256_movemask_pd(has);
+    for (int r = 0; r < 4 && j0 + r <= p.Y1; ++r)
+    {
+      if (!(hasRows & (1 << r)))
+      {
+        continue;
+      }
+      const int32_t row = (j0 + r) * width;
+      const __m256 dj = _mm256_set1_ps(static_cast<float>(j0 + r - p.Y0));
+      for (int i = first[r]; i <= last[r]; i += 8)
+      {
+        _mm256_storeu_ps(scratch.DI.data() + n, _mm256_add_ps(_mm256_set1_ps(static_cast<float>(i - p.X0)), laneOffsets));
+        _mm256_storeu_ps(scratch.DJ.data() + n, dj);
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(scratch.Pixel.data() + n),
+          _mm256_add_epi32(_mm256_set1_epi32(row + i), laneIndex));
+        n += std::min(8, last[r] - i + 1);
+      }
+    }
+  }
+  return n;
+}
+
 TETFLOW_AVX2 void ScanAVX2(const ScanSetup& p, const ScanTarget& target, ScanScratch& scratch,
   FragmentBatch& batch, int64_t& count)
 {
-  const int n = CandidatePixels(p, target.Width, scratch);
+  const int n = CandidatePixelsAVX2(p, target.Width, scratch);
   const __m256 zero = _mm256_setzero_ps();
   const __m256i laneIndex = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   const __m256 tref = _mm256_set1_ps(p.TRef);
