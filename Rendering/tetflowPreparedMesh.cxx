@@ -110,6 +110,8 @@ bool PreparedMesh::Build(vtkDataSet* input, vtkDataArray* scalars, std::string& 
   }
   this->NumberOfTets = static_cast<vtkIdType>(this->CellIds.size());
   input->GetBounds(this->Bounds);
+  std::vector<int32_t> newPoint;  // old point id -> new
+  this->SpatialOrder(newPoint);
 
   if (scalars)
   {
@@ -120,7 +122,7 @@ bool PreparedMesh::Build(vtkDataSet* input, vtkDataArray* scalars, std::string& 
       this->Scalars.resize(np);
       for (vtkIdType i = 0; i < np; ++i)
       {
-        this->Scalars[i] = static_cast<float>(scalars->GetComponent(i, 0));
+        this->Scalars[newPoint[i]] = static_cast<float>(scalars->GetComponent(i, 0));
       }
     }
     else if (nt == nc)
@@ -156,6 +158,128 @@ bool PreparedMesh::Build(vtkDataSet* input, vtkDataArray* scalars, std::string& 
     this->ScalarRange[1] = hi;
   }
   return true;
+}
+
+void PreparedMesh::SpatialOrder(std::vector<int32_t>& newPoint)
+{
+  // Where consecutive tetrahedra lie far apart (more than 4 edge lengths
+  // on average: a mesher's output order; grids split cell by cell are at
+  // ~0.75, and keep their order, which serves them better), tetrahedra are
+  // renumbered by the Morton code of their centroids (21 bits an axis over
+  // the bounds of the points) and points in order of first use: the
+  // visibility order, the tiles and the face sweeps then walk memory about
+  // as they walk space.
+  const vtkIdType n = this->NumberOfTets, np = this->NumberOfPoints;
+  auto centroid = [this](vtkIdType t, double c[3]) {
+    for (int d = 0; d < 3; ++d)
+    {
+      c[d] = 0.0;
+      for (int k = 0; k < 4; ++k)
+      {
+        c[d] += 0.25 * this->Points[3 * this->Tets[4 * t + k] + d];
+      }
+    }
+  };
+  double step = 0.0, edge = 0.0, previous[3] = { 0, 0, 0 };
+  for (vtkIdType t = 0; t < n; ++t)
+  {
+    double c[3];
+    centroid(t, c);
+    const double* a = &this->Points[3 * this->Tets[4 * t]];
+    const double* b = &this->Points[3 * this->Tets[4 * t + 1]];
+    edge += std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) + (b[2] - a[2]) * (b[2] - a[2]));
+    if (t > 0)
+    {
+      step += std::sqrt((c[0] - previous[0]) * (c[0] - previous[0]) +
+        (c[1] - previous[1]) * (c[1] - previous[1]) + (c[2] - previous[2]) * (c[2] - previous[2]));
+    }
+    std::copy(c, c + 3, previous);
+  }
+  if (!(step > 4.0 * edge))  // (also for NaN sums: keep the order)
+  {
+    newPoint.resize(np);
+    for (vtkIdType i = 0; i < np; ++i)
+    {
+      newPoint[i] = static_cast<int32_t>(i);
+    }
+    return;
+  }
+  double lo[3], scale[3];
+  for (int d = 0; d < 3; ++d)
+  {
+    double a = std::numeric_limits<double>::infinity(), b = -a;
+    for (vtkIdType i = 0; i < np; ++i)
+    {
+      const double x = this->Points[3 * i + d];
+      if (std::isfinite(x))
+      {
+        a = std::min(a, x);
+        b = std::max(b, x);
+      }
+    }
+    lo[d] = a;
+    scale[d] = b > a ? 2097151.0 / (b - a) : 0.0;
+  }
+  auto spread = [](uint64_t x) {
+    // The 21 bits of x to every third bit.
+    x &= 0x1fffff;
+    x = (x | x << 32) & 0x1f00000000ffffULL;
+    x = (x | x << 16) & 0x1f0000ff0000ffULL;
+    x = (x | x << 8) & 0x100f00f00f00f00fULL;
+    x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+    x = (x | x << 2) & 0x1249249249249249ULL;
+    return x;
+  };
+  std::vector<std::pair<uint64_t, int32_t>> keys(n);
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      uint64_t code = 0;
+      double c[3];
+      centroid(t, c);
+      for (int d = 0; d < 3; ++d)
+      {
+        const double u = (c[d] - lo[d]) * scale[d];
+        const uint64_t q = u >= 0.0 && u <= 2097151.0 ? static_cast<uint64_t>(u) : 0;
+        code |= spread(q) << d;
+      }
+      keys[t] = { code, static_cast<int32_t>(t) };
+    }
+  });
+  vtkSMPTools::Sort(keys.begin(), keys.end());
+  std::vector<int32_t> tets(4 * n);
+  std::vector<vtkIdType> cellIds(n);
+  newPoint.assign(np, -1);
+  int32_t next = 0;
+  for (vtkIdType t = 0; t < n; ++t)
+  {
+    const int32_t old = keys[t].second;
+    cellIds[t] = this->CellIds[old];
+    for (int k = 0; k < 4; ++k)
+    {
+      int32_t& p = newPoint[this->Tets[4 * old + k]];
+      if (p < 0)
+      {
+        p = next++;
+      }
+      tets[4 * t + k] = p;
+    }
+  }
+  for (int32_t& p : newPoint)
+  {
+    if (p < 0)
+    {
+      p = next++;  // used by no tetrahedron: after the others
+    }
+  }
+  std::vector<double> points(3 * np);
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    std::copy(&this->Points[3 * i], &this->Points[3 * i] + 3, &points[3 * newPoint[i]]);
+  }
+  this->Tets.swap(tets);
+  this->CellIds.swap(cellIds);
+  this->Points.swap(points);
 }
 
 const std::vector<double>& PreparedMesh::Circumspheres() const

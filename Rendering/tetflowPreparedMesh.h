@@ -66,6 +66,10 @@ struct PreparedMesh
   vtkIdType DelaunayViolations() const;
 
 private:
+  // Renumbers tetrahedra and points in a spatial order (newPoint: old point
+  // id -> new); CellIds keep the dataset's cell of each tetrahedron.
+  void SpatialOrder(std::vector<int32_t>& newPoint);
+
   mutable std::mutex Lock;
   mutable std::vector<double> SphereCache;
   mutable std::vector<double> CentroidCache;

@@ -1,16 +1,18 @@
 // Steps III-VI of the paper's Figure 1 for one renderer board: classify each
-// tetrahedron's projection (Shirley-Tuchman classes 1-4), split it into 1-4
-// triangles around the thick vertex, scan-convert them, and at every covered
-// pixel integrate the ray segment through the tetrahedron exactly.
+// tetrahedron's projection (Shirley-Tuchman classes 1-4 and their 1-4
+// triangles around the thick vertex, for the statistics), find the pixels
+// it covers and at each integrate the ray segment through it exactly.
 //
-// Per pixel, the two faces bounding the triangle give the entry and exit
-// parameters t = n.(q - o) / n.d of the pixel's ray o + t d (o on the near
-// plane, o + d on the far plane, both affine in the pixel indices, so each
-// face costs one division).  The scalar is linear in the tetrahedron, hence
-// linear in t, and the transfer function is integrated exactly between the
-// two scalars (tetflowRaySegmentIntegral.h).  Tetrahedra that cross the near
-// plane are clipped, not dropped: their pixels take the general path, which
-// intersects the ray with all four face half-spaces and with [0, t_max].
+// Pixel (i, j)'s ray is o + t d (o on the near plane, o + d on the far
+// plane, both affine in the pixel indices).  A face crosses it at t =
+// n.(q - o) / n.d, numerator and denominator affine too; the segment inside
+// the tetrahedron runs from the last face entered to the first left
+// (tetflowScanSetup.h sets the planes up, tetflowScanConversion.h finds the
+// pixels and segments).  The scalar is linear in the tetrahedron, hence in
+// t, and the transfer function is integrated exactly between the two
+// scalars (tetflowFragmentBatch.h, tetflowRaySegmentIntegral.h).
+// Tetrahedra that cross the near plane are clipped, not dropped: their
+// segments start at t >= 0.
 //
 // The screen is cut into tiles; the front-to-back order is binned into
 // per-tile lists, and tiles are rendered in parallel (vtkSMPTools).  Each
