@@ -24,6 +24,7 @@ set(private_headers
   tetflowRaySegmentIntegral.h
   tetflowScanConversion.h
   tetflowScanSetup.h
+  tetflowSIMD.h
   tetflowTransferFunction.h
   tetflowVolumeRenderEngine.h)
 

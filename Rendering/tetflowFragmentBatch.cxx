@@ -4,11 +4,7 @@
 #include <algorithm>
 #include <cstdlib>
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#include <immintrin.h>
-#define TETFLOW_AVX2_PATH 1
-#define TETFLOW_AVX2 __attribute__((target("avx2,fma")))
-#endif
+#include "tetflowSIMD.h"
 
 namespace tetflow
 {
@@ -151,6 +147,23 @@ TETFLOW_AVX2 inline __m256i Interval8(
   return index;
 }
 
+// The weights of eight linear pieces of optical depths da (front) and db
+// (back): wf = 1 - Psi and alpha = 1 - zeta, by the thin series where both
+// are <= 0.1, by the Gauss-Legendre rule elsewhere (if any lane of `used`
+// needs it).
+TETFLOW_AVX2 inline void PieceWeights8(__m256 da, __m256 db, __m256 used, __m256& wf, __m256& alpha)
+{
+  const __m256 thin = _mm256_and_ps(_mm256_cmp_ps(da, cf(0.1f), _CMP_LE_OQ), _mm256_cmp_ps(db, cf(0.1f), _CMP_LE_OQ));
+  ThinWeights8(da, db, wf, alpha);
+  if (_mm256_movemask_ps(_mm256_andnot_ps(thin, used)))
+  {
+    const __m256 zeta = Exp8(_mm256_mul_ps(cf(-0.5f), _mm256_add_ps(da, db)));
+    const __m256 psi = GaussLegendre8(da, db);
+    wf = _mm256_blendv_ps(_mm256_sub_ps(cf(1.0f), psi), wf, thin);
+    alpha = _mm256_blendv_ps(_mm256_sub_ps(cf(1.0f), zeta), alpha, thin);
+  }
+}
+
 // Eight fragments, each within one linear piece (the common case).  Returns
 // the lanes that are not (several pieces, a doubtful lookup, or deeper than
 // 2): those are left to the double walk.
@@ -172,18 +185,10 @@ TETFLOW_AVX2 int IntegrateSinglePiece8(const FloatTables& tf, __m256 sf, __m256 
     back[c] = _mm256_fmadd_ps(ds, slope, front[c]);
   }
   const __m256 da = _mm256_mul_ps(front[3], length), db = _mm256_mul_ps(back[3], length);
-  const __m256 thin = _mm256_and_ps(_mm256_cmp_ps(da, cf(0.1f), _CMP_LE_OQ), _mm256_cmp_ps(db, cf(0.1f), _CMP_LE_OQ));
   const __m256 moderate = _mm256_and_ps(_mm256_cmp_ps(da, cf(2.0f), _CMP_LE_OQ), _mm256_cmp_ps(db, cf(2.0f), _CMP_LE_OQ));
   const __m256 ok = _mm256_and_ps(simple, moderate);
   __m256 wf, alpha;
-  ThinWeights8(da, db, wf, alpha);
-  if (_mm256_movemask_ps(_mm256_andnot_ps(thin, ok)))
-  {
-    const __m256 zeta = Exp8(_mm256_mul_ps(cf(-0.5f), _mm256_add_ps(da, db)));
-    const __m256 psi = GaussLegendre8(da, db);
-    wf = _mm256_blendv_ps(_mm256_sub_ps(cf(1.0f), psi), wf, thin);
-    alpha = _mm256_blendv_ps(_mm256_sub_ps(cf(1.0f), zeta), alpha, thin);
-  }
+  PieceWeights8(da, db, ok, wf, alpha);
   const __m256 wb = _mm256_sub_ps(alpha, wf);
   for (int c = 0; c < 3; ++c)
   {
@@ -247,19 +252,11 @@ TETFLOW_AVX2 int Integrate8(const FloatTables& tf, __m256 sf, __m256 sb, __m256 
     }
     const __m256 piece = _mm256_mul_ps(length, _mm256_sub_ps(u1, u0));
     const __m256 da = _mm256_mul_ps(value[3], piece), db = _mm256_mul_ps(next[3], piece);
-    const __m256 thin = _mm256_and_ps(_mm256_cmp_ps(da, cf(0.1f), _CMP_LE_OQ), _mm256_cmp_ps(db, cf(0.1f), _CMP_LE_OQ));
     const __m256 moderate = _mm256_and_ps(_mm256_cmp_ps(da, cf(2.0f), _CMP_LE_OQ), _mm256_cmp_ps(db, cf(2.0f), _CMP_LE_OQ));
     fail = _mm256_or_ps(fail, _mm256_andnot_ps(moderate, active));
     const __m256 live = _mm256_and_ps(active, moderate);
     __m256 wf, alpha;
-    ThinWeights8(da, db, wf, alpha);
-    if (_mm256_movemask_ps(_mm256_andnot_ps(thin, live)))
-    {
-      const __m256 zeta = Exp8(_mm256_mul_ps(cf(-0.5f), _mm256_add_ps(da, db)));
-      const __m256 psi = GaussLegendre8(da, db);
-      wf = _mm256_blendv_ps(_mm256_sub_ps(one, psi), wf, thin);
-      alpha = _mm256_blendv_ps(_mm256_sub_ps(one, zeta), alpha, thin);
-    }
+    PieceWeights8(da, db, live, wf, alpha);
     const __m256 wb = _mm256_sub_ps(alpha, wf);
     // Under what the fragment's earlier pieces left; lanes not live add 0.
     const __m256 remaining = _mm256_sub_ps(one, acc[3]);
@@ -375,7 +372,7 @@ bool DetectAVX2()
 }
 }
 
-bool FragmentBatchUsesAVX2()
+bool UsesAVX2()
 {
   static const bool use = DetectAVX2();
   return use;
@@ -388,7 +385,7 @@ void FragmentBatch::Flush(const TransferFunction& tf, float* rgba)
     return;
   }
 #ifdef TETFLOW_AVX2_PATH
-  if (FragmentBatchUsesAVX2())
+  if (UsesAVX2())
   {
     IntegrateAVX2(tf, *this);
   }

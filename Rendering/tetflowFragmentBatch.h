@@ -48,9 +48,6 @@ struct FragmentBatch
    *  float RGBA image in the order they were added, and empties the batch. */
   void Flush(const TransferFunction& tf, float* rgba);
 };
-
-/** Whether the vector path (AVX2 and FMA) runs on this processor. */
-bool FragmentBatchUsesAVX2();
 }
 
 #endif

@@ -20,6 +20,40 @@
 namespace tetflow
 {
 
+namespace
+{
+// A tetrahedron's edges from its first vertex, e_k = p_{k+1} - p_0, and the
+// cofactors of the matrix they form (c12 = e1 x e2, c20 = e2 x e0, c01 =
+// e0 x e1): det = e0 . c12, and the x with e_k . x = b_k is
+// (b0 c12 + b1 c20 + b2 c01) / det (Cramer's rule, relative to p0: no
+// cancellation).
+struct EdgeFrame
+{
+  double E[3][3], C12[3], C20[3], C01[3], Det;
+};
+
+void EdgeFrameOf(const double* points, const int32_t* v, EdgeFrame& f)
+{
+  const double* p0 = &points[3 * v[0]];
+  for (int k = 0; k < 3; ++k)
+  {
+    for (int d = 0; d < 3; ++d)
+    {
+      f.E[k][d] = points[3 * v[k + 1] + d] - p0[d];
+    }
+  }
+  const auto& e = f.E;
+  for (int d = 0; d < 3; ++d)
+  {
+    const int a = (d + 1) % 3, b = (d + 2) % 3;
+    f.C12[d] = e[1][a] * e[2][b] - e[1][b] * e[2][a];
+    f.C20[d] = e[2][a] * e[0][b] - e[2][b] * e[0][a];
+    f.C01[d] = e[0][a] * e[1][b] - e[0][b] * e[1][a];
+  }
+  f.Det = e[0][0] * f.C12[0] + e[0][1] * f.C12[1] + e[0][2] * f.C12[2];
+}
+}
+
 bool PreparedMesh::Build(vtkDataSet* input, vtkDataArray* scalars, std::string& error)
 {
   this->NumberOfPoints = this->NumberOfTets = 0;
@@ -297,22 +331,15 @@ const std::vector<double>& PreparedMesh::Circumspheres() const
       // Cramer's rule in coordinates relative to p0 (no cancellation).
       const int32_t* v = &this->Tets[4 * t];
       const double* p0 = &this->Points[3 * v[0]];
-      double e[3][3], r[3];
+      EdgeFrame f;
+      EdgeFrameOf(this->Points.data(), v, f);
+      const auto& e = f.E;
+      const double det = f.Det;
+      double r[3];
       for (int k = 0; k < 3; ++k)
       {
-        for (int d = 0; d < 3; ++d)
-        {
-          e[k][d] = this->Points[3 * v[k + 1] + d] - p0[d];
-        }
         r[k] = 0.5 * (e[k][0] * e[k][0] + e[k][1] * e[k][1] + e[k][2] * e[k][2]);
       }
-      const double c12[3] = { e[1][1] * e[2][2] - e[1][2] * e[2][1],
-        e[1][2] * e[2][0] - e[1][0] * e[2][2], e[1][0] * e[2][1] - e[1][1] * e[2][0] };
-      const double c20[3] = { e[2][1] * e[0][2] - e[2][2] * e[0][1],
-        e[2][2] * e[0][0] - e[2][0] * e[0][2], e[2][0] * e[0][1] - e[2][1] * e[0][0] };
-      const double c01[3] = { e[0][1] * e[1][2] - e[0][2] * e[1][1],
-        e[0][2] * e[1][0] - e[0][0] * e[1][2], e[0][0] * e[1][1] - e[0][1] * e[1][0] };
-      const double det = e[0][0] * c12[0] + e[0][1] * c12[1] + e[0][2] * c12[2];
       double* s = &this->SphereCache[4 * t];
       if (det == 0.0)
       {
@@ -333,7 +360,7 @@ const std::vector<double>& PreparedMesh::Circumspheres() const
       double x[3];
       for (int d = 0; d < 3; ++d)
       {
-        x[d] = (r[0] * c12[d] + r[1] * c20[d] + r[2] * c01[d]) / det;
+        x[d] = (r[0] * f.C12[d] + r[1] * f.C20[d] + r[2] * f.C01[d]) / det;
         s[d] = p0[d] + x[d];
       }
       s[3] = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
@@ -386,27 +413,16 @@ const std::vector<float>& PreparedMesh::ScalarGradients() const
       const int32_t* v = &this->Tets[4 * t];
       const double* p0 = &this->Points[3 * v[0]];
       const double s0 = this->Scalars[v[0]];
-      double e[3][3], ds[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        for (int d = 0; d < 3; ++d)
-        {
-          e[k][d] = this->Points[3 * v[k + 1] + d] - p0[d];
-        }
-        ds[k] = static_cast<double>(this->Scalars[v[k + 1]]) - s0;
-      }
-      const double c12[3] = { e[1][1] * e[2][2] - e[1][2] * e[2][1],
-        e[1][2] * e[2][0] - e[1][0] * e[2][2], e[1][0] * e[2][1] - e[1][1] * e[2][0] };
-      const double c20[3] = { e[2][1] * e[0][2] - e[2][2] * e[0][1],
-        e[2][2] * e[0][0] - e[2][0] * e[0][2], e[2][0] * e[0][1] - e[2][1] * e[0][0] };
-      const double c01[3] = { e[0][1] * e[1][2] - e[0][2] * e[1][1],
-        e[0][2] * e[1][0] - e[0][0] * e[1][2], e[0][0] * e[1][1] - e[0][1] * e[1][0] };
-      const double det = e[0][0] * c12[0] + e[0][1] * c12[1] + e[0][2] * c12[2];
+      EdgeFrame f;
+      EdgeFrameOf(this->Points.data(), v, f);
+      const double ds[3] = { this->Scalars[v[1]] - s0, this->Scalars[v[2]] - s0, this->Scalars[v[3]] - s0 };
+      const double det = f.Det;
       if (det != 0.0)
       {
         for (int d = 0; d < 3; ++d)
         {
-          this->GradientCache[3 * t + d] = static_cast<float>((ds[0] * c12[d] + ds[1] * c20[d] + ds[2] * c01[d]) / det);
+          this->GradientCache[3 * t + d] =
+            static_cast<float>((ds[0] * f.C12[d] + ds[1] * f.C20[d] + ds[2] * f.C01[d]) / det);
         }
       }
     }

@@ -234,9 +234,9 @@ bool SetupOne(const TileContext& ctx, const ItemSetup& item, double* planes)
   return valid;
 }
 
-#ifdef TETFLOW_SETUP_AVX2
+#ifdef TETFLOW_AVX2_PATH
 // Four items at once; returns the mask of the valid lanes.
-TETFLOW_AVX2_TARGET int SetupFour(const TileContext& ctx, const ItemSetup* items, double* planes)
+TETFLOW_AVX2 int SetupFour(const TileContext& ctx, const ItemSetup* items, double* planes)
 {
   LaneInputs in;
   GatherInputs(ctx, items, 4, in);
@@ -255,7 +255,7 @@ TETFLOW_AVX2_TARGET int SetupFour(const TileContext& ctx, const ItemSetup* items
   ScanPlanes<Lanes4> out;
   const Lanes4 valid = ComputeScanPlanes<Lanes4>(*ctx.Frame, p, _mm256_loadu_pd(in.S0), g,
     _mm256_loadu_pd(in.X0), _mm256_loadu_pd(in.Y0), _mm256_loadu_pd(in.IC), _mm256_loadu_pd(in.JC), out);
-  StorePlanes(out, [planes](int k, Lanes4 x) TETFLOW_AVX2_TARGET { _mm256_storeu_pd(planes + 4 * k, x.V); });
+  StorePlanes(out, [planes](int k, Lanes4 x) TETFLOW_AVX2 { _mm256_storeu_pd(planes + 4 * k, x.V); });
   return _mm256_movemask_pd(valid.V);
 }
 #endif
@@ -268,7 +268,7 @@ struct TileWorker
   {
     ThreadStats& st = this->Stats.Local();
     const TileContext& ctx = this->Ctx;
-    const bool vector = FragmentBatchUsesAVX2();
+    const bool vector = UsesAVX2();
     for (vtkIdType tile = begin; tile < end; ++tile)
     {
       const int tx = static_cast<int>(tile % ctx.TilesX);
@@ -309,7 +309,7 @@ struct TileWorker
         }
         alignas(32) double planes[4 * PlaneValues];
         int valid = 0, stride = 4;
-#ifdef TETFLOW_SETUP_AVX2
+#ifdef TETFLOW_AVX2_PATH
         if (vector)
         {
           valid = SetupFour(ctx, items, planes);

@@ -4,11 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#include <immintrin.h>
-#define TETFLOW_AVX2_PATH 1
-#define TETFLOW_AVX2 __attribute__((target("avx2,fma")))
-#endif
+#include "tetflowSIMD.h"
 
 namespace tetflow
 {
@@ -30,10 +26,7 @@ struct Segments
   int Count = 0;
 };
 
-#if defined(__GNUC__) || defined(__clang__)
-__attribute__((always_inline))
-#endif
-inline void SilhouetteSegments(const ScanSetup& p, Segments& seg)
+TETFLOW_ALWAYS_INLINE void SilhouetteSegments(const ScanSetup& p, Segments& seg)
 {
   seg.Count = 0;
   for (int a = 0; a < 4; ++a)
@@ -326,7 +319,7 @@ int64_t ScanConvert(
 {
   int64_t count = 0;
 #ifdef TETFLOW_AVX2_PATH
-  if (FragmentBatchUsesAVX2())
+  if (UsesAVX2())
   {
     ScanAVX2(setup, target, scratch, batch, count);
     return count;

@@ -16,16 +16,7 @@
 #include <cstring>
 #include <limits>
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#include <immintrin.h>
-#define TETFLOW_SETUP_AVX2 1
-#define TETFLOW_AVX2_TARGET __attribute__((target("avx2,fma")))
-#endif
-#if defined(__GNUC__) || defined(__clang__)
-#define TETFLOW_ALWAYS_INLINE __attribute__((always_inline)) inline
-#else
-#define TETFLOW_ALWAYS_INLINE inline
-#endif
+#include "tetflowSIMD.h"
 
 namespace tetflow
 {
@@ -85,70 +76,70 @@ inline double PowerOfTwoScale(double x)
   return scale;
 }
 
-#ifdef TETFLOW_SETUP_AVX2
+#ifdef TETFLOW_AVX2_PATH
 // Four doubles; as a mask, all bits set in the lanes where it holds.
 struct Lanes4
 {
   __m256d V;
   Lanes4() = default;
-  TETFLOW_AVX2_TARGET explicit Lanes4(double x)
+  TETFLOW_AVX2 explicit Lanes4(double x)
     : V(_mm256_set1_pd(x))
   {
   }
-  TETFLOW_AVX2_TARGET Lanes4(__m256d v)
+  TETFLOW_AVX2 Lanes4(__m256d v)
     : V(v)
   {
   }
 };
-TETFLOW_AVX2_TARGET inline Lanes4 operator+(Lanes4 a, Lanes4 b)
+TETFLOW_AVX2 inline Lanes4 operator+(Lanes4 a, Lanes4 b)
 {
   return _mm256_add_pd(a.V, b.V);
 }
-TETFLOW_AVX2_TARGET inline Lanes4 operator-(Lanes4 a, Lanes4 b)
+TETFLOW_AVX2 inline Lanes4 operator-(Lanes4 a, Lanes4 b)
 {
   return _mm256_sub_pd(a.V, b.V);
 }
-TETFLOW_AVX2_TARGET inline Lanes4 operator*(Lanes4 a, Lanes4 b)
+TETFLOW_AVX2 inline Lanes4 operator*(Lanes4 a, Lanes4 b)
 {
   return _mm256_mul_pd(a.V, b.V);
 }
-TETFLOW_AVX2_TARGET inline Lanes4 operator/(Lanes4 a, Lanes4 b)
+TETFLOW_AVX2 inline Lanes4 operator/(Lanes4 a, Lanes4 b)
 {
   return _mm256_div_pd(a.V, b.V);
 }
-TETFLOW_AVX2_TARGET inline Lanes4 operator-(Lanes4 a)
+TETFLOW_AVX2 inline Lanes4 operator-(Lanes4 a)
 {
   return _mm256_xor_pd(a.V, _mm256_set1_pd(-0.0));
 }
-TETFLOW_AVX2_TARGET inline Lanes4 Greater(Lanes4 a, Lanes4 b)
+TETFLOW_AVX2 inline Lanes4 Greater(Lanes4 a, Lanes4 b)
 {
   return _mm256_cmp_pd(a.V, b.V, _CMP_GT_OQ);
 }
-TETFLOW_AVX2_TARGET inline Lanes4 Select(Lanes4 mask, Lanes4 a, Lanes4 b)
+TETFLOW_AVX2 inline Lanes4 Select(Lanes4 mask, Lanes4 a, Lanes4 b)
 {
   return _mm256_blendv_pd(b.V, a.V, mask.V);
 }
-TETFLOW_AVX2_TARGET inline Lanes4 And(Lanes4 a, Lanes4 b)
+TETFLOW_AVX2 inline Lanes4 And(Lanes4 a, Lanes4 b)
 {
   return _mm256_and_pd(a.V, b.V);
 }
-TETFLOW_AVX2_TARGET inline Lanes4 Abs(Lanes4 x)
+TETFLOW_AVX2 inline Lanes4 Abs(Lanes4 x)
 {
   return _mm256_andnot_pd(_mm256_set1_pd(-0.0), x.V);
 }
-TETFLOW_AVX2_TARGET inline Lanes4 Max(Lanes4 a, Lanes4 b)
+TETFLOW_AVX2 inline Lanes4 Max(Lanes4 a, Lanes4 b)
 {
   return _mm256_blendv_pd(a.V, b.V, _mm256_cmp_pd(a.V, b.V, _CMP_LT_OQ));
 }
-TETFLOW_AVX2_TARGET inline Lanes4 IsFinite(Lanes4 x)
+TETFLOW_AVX2 inline Lanes4 IsFinite(Lanes4 x)
 {
   return _mm256_cmp_pd(Abs(x).V, _mm256_set1_pd(std::numeric_limits<double>::infinity()), _CMP_LT_OQ);
 }
-TETFLOW_AVX2_TARGET inline Lanes4 RoundToFloat(Lanes4 x)
+TETFLOW_AVX2 inline Lanes4 RoundToFloat(Lanes4 x)
 {
   return _mm256_cvtps_pd(_mm256_cvtpd_ps(x.V));
 }
-TETFLOW_AVX2_TARGET inline Lanes4 PowerOfTwoScale(Lanes4 x)
+TETFLOW_AVX2 inline Lanes4 PowerOfTwoScale(Lanes4 x)
 {
   const __m256i exponent = _mm256_srli_epi64(_mm256_castpd_si256(x.V), 52);
   const __m256i normal = _mm256_andnot_si256(_mm256_cmpeq_epi64(exponent, _mm256_setzero_si256()),
