@@ -11,6 +11,7 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -864,10 +865,12 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
   const vtkIdType chunk = (norder + chunks - 1) / chunks;
   this->ChunkCount.assign(static_cast<size_t>(chunks) * ntiles, 0);
   std::vector<vtkIdType> renderedIn(chunks, 0);
+  std::vector<std::array<int, 4>> coveredIn(chunks, { { width, height, -1, -1 } });
   vtkSMPTools::For(0, chunks, 1, [&](vtkIdType cb, vtkIdType ce) {
     for (vtkIdType c = cb; c < ce; ++c)
     {
       int64_t* count = &this->ChunkCount[c * ntiles];
+      std::array<int, 4>& cover = coveredIn[c];
       for (vtkIdType i = c * chunk; i < std::min(norder, (c + 1) * chunk); ++i)
       {
         const int32_t* b = &this->PixelBox[4 * this->Order[i]];
@@ -876,6 +879,8 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
           continue;
         }
         ++renderedIn[c];
+        cover = { { std::min(cover[0], b[0]), std::min(cover[1], b[1]), std::max(cover[2], b[2]),
+          std::max(cover[3], b[3]) } };
         for (int y = b[1] / ts; y <= b[3] / ts; ++y)
         {
           for (int x = b[0] / ts; x <= b[2] / ts; ++x)
@@ -887,10 +892,16 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
     }
   });
   vtkIdType rendered = 0;
-  for (const vtkIdType r : renderedIn)
+  int cover[4] = { width, height, -1, -1 };
+  for (vtkIdType c = 0; c < chunks; ++c)
   {
-    rendered += r;
+    rendered += renderedIn[c];
+    cover[0] = std::min(cover[0], coveredIn[c][0]);
+    cover[1] = std::min(cover[1], coveredIn[c][1]);
+    cover[2] = std::max(cover[2], coveredIn[c][2]);
+    cover[3] = std::max(cover[3], coveredIn[c][3]);
   }
+  std::copy(cover, cover + 4, stats.CoveredBox);
   this->TileStart.assign(ntiles + 1, 0);
   int64_t sum = 0;
   for (int tile = 0; tile < ntiles; ++tile)

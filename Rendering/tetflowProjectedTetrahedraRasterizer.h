@@ -48,6 +48,8 @@ struct FrameStatistics
   vtkIdType CycleBreaks = 0;
   vtkIdType RayConstraints = 0;     // relations across gaps given to the sort
   double SortSeconds = 0, ProjectSeconds = 0, BinSeconds = 0, RasterSeconds = 0, TotalSeconds = 0;
+  double CompositeSeconds = 0;       // the boards' layers through the network (R > 1)
+  int CoveredBox[4] = { 0, 0, -1, -1 };  // pixels x0 y0 x1 y1 (inclusive) that may be non-empty
   std::string SortName;
 };
 

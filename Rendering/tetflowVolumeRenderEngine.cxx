@@ -21,6 +21,7 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <chrono>
 
 namespace tetflow
 {
@@ -266,11 +267,19 @@ bool VolumeRenderEngine::Render(vtkVolumeProperty* property, vtkCamera* camera,
     const FrameStatistics& b = this->BoardStats[r];
     renderTimes[r] = this->NetworkTiming == 1 ? b.Triangles / 1.0e6 : b.TotalSeconds;
   }
-  if (!this->Network->Run(width, height, layers, this->BoardOrder, renderTimes.data(), rgba))
+  std::vector<int> boxes(4 * R);
+  for (int r = 0; r < R; ++r)
+  {
+    std::copy(this->BoardStats[r].CoveredBox, this->BoardStats[r].CoveredBox + 4, &boxes[4 * r]);
+  }
+  const auto compositeStart = std::chrono::steady_clock::now();
+  if (!this->Network->Run(width, height, layers, this->BoardOrder, renderTimes.data(), rgba, boxes.data()))
   {
     error = "the composition network failed";
     return false;
   }
+  const double compositeSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - compositeStart).count();
 
   // Totals over the boards (replicated tetrahedra count once per board).
   FrameStatistics total;
@@ -292,6 +301,7 @@ bool VolumeRenderEngine::Render(vtkVolumeProperty* property, vtkCamera* camera,
     total.RasterSeconds += b.RasterSeconds;
     total.TotalSeconds += b.TotalSeconds;
   }
+  total.CompositeSeconds = compositeSeconds;
   this->Stats = total;
   if (progress)
   {

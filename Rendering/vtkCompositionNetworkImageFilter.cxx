@@ -489,6 +489,10 @@ double vtkCompositionNetworkImageFilter::GetRasterTime()
 {
   return this->Engine->Stats.RasterSeconds;
 }
+double vtkCompositionNetworkImageFilter::GetCompositeTime()
+{
+  return this->Engine->Stats.CompositeSeconds;
+}
 double vtkCompositionNetworkImageFilter::GetFrameTime()
 {
   return this->Engine->Stats.TotalSeconds;

@@ -187,6 +187,8 @@ public:
   double GetBinningTime();
   double GetRasterTime();
   double GetFrameTime();
+  /** Compositing the boards' layers through the network (R > 1), seconds. */
+  double GetCompositeTime();
   const char* GetSortName();
   const char* GetSortReason();
   /** Partition of the last frame: max/mean region cost, cells in all

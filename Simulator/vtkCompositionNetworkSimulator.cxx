@@ -1,6 +1,7 @@
 #include "vtkCompositionNetworkSimulator.h"
 
 #include "vtkObjectFactory.h"
+#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <cstring>
@@ -88,7 +89,7 @@ void vtkCompositionNetworkSimulator::BinarySwapStep(
 }
 
 bool vtkCompositionNetworkSimulator::Run(int width, int height, const std::vector<const float*>& layers,
-  const std::vector<int>& order, const double* renderTimes, float* out)
+  const std::vector<int>& order, const double* renderTimes, float* out, const int* coveredBoxes)
 {
   const int R = static_cast<int>(layers.size());
   if (R < 1 || static_cast<int>(order.size()) != R || width < 1 || height < 1 || !out)
@@ -118,16 +119,39 @@ bool vtkCompositionNetworkSimulator::Run(int width, int height, const std::vecto
   const int G = static_cast<int>(regions.size());
   const size_t npix = static_cast<size_t>(width) * height;
 
-  // Working images per board and when each of their regions is ready.
+  // Working images per board, copied from its layer when it first
+  // composites into it, and when each of their regions is ready.
   std::vector<std::vector<float>> image(R);
+  auto view = [&](int b) { return image[b].empty() ? layers[b] : image[b].data(); };
+  auto writable = [&](int b) {
+    if (image[b].empty())
+    {
+      image[b].assign(layers[b], layers[b] + 4 * npix);
+    }
+    return image[b].data();
+  };
   std::vector<std::vector<double>> ready(R, std::vector<double>(G, 0.0));
   for (int b = 0; b < R; ++b)
   {
-    image[b].assign(layers[b], layers[b] + 4 * npix);
     const double t = renderTimes ? renderTimes[b] : 0.0;
     std::fill(ready[b].begin(), ready[b].end(), t);
     this->Events.push_back({ b, 0, 0.0, t });
   }
+  // A layer's part of a region that may hold anything (empty: X0 >= X1).
+  auto covered = [&](int b, const Region& r) {
+    if (!coveredBoxes)
+    {
+      return r;
+    }
+    const int* box = coveredBoxes + 4 * b;
+    Region c{ std::max(r.X0, box[0]), std::max(r.Y0, box[1]), std::min(r.X1, box[2] + 1),
+      std::min(r.Y1, box[3] + 1) };
+    if (c.X0 >= c.X1 || c.Y0 >= c.Y1)
+    {
+      c.X1 = c.X0;
+    }
+    return c;
+  };
   std::vector<double> sendFree(R, 0.0), receiveFree(R, 0.0), compositeFree(R, 0.0);
   // A region from board `from` to `to`, sent when ready; returns its arrival.
   auto send = [&](int from, int to, int g, double when) {
@@ -153,14 +177,15 @@ bool vtkCompositionNetworkSimulator::Run(int width, int height, const std::vecto
   std::vector<float> incoming(4 * npix);
   auto merge = [&](int keeper, int sender, bool keeperInFront, int g) {
     const double arrival = send(sender, keeper, g, ready[sender][g]);
-    Copy(incoming.data(), image[sender].data(), regions[g], width);
+    Copy(incoming.data(), view(sender), regions[g], width);
+    float* mine = writable(keeper);
     if (keeperInFront)
     {
-      Over(image[keeper].data(), image[keeper].data(), incoming.data(), regions[g], width);
+      Over(mine, mine, incoming.data(), regions[g], width);
     }
     else
     {
-      Over(image[keeper].data(), incoming.data(), image[keeper].data(), regions[g], width);
+      Over(mine, incoming.data(), mine, regions[g], width);
     }
     ready[keeper][g] = composite(keeper, g, std::max(arrival, ready[keeper][g]));
   };
@@ -183,20 +208,38 @@ bool vtkCompositionNetworkSimulator::Run(int width, int height, const std::vecto
           arrival[b][g] = b == shader ? ready[b][g] : send(b, shader, g, ready[b][g]);
         }
       }
-      std::vector<float> acc(4 * npix, 0.0f);
       for (int g = 0; g < G; ++g)
       {
         double t = 0.0;
         for (int p = 0; p < R; ++p)
         {
           const int b = order[p];
-          Over(acc.data(), acc.data(), image[b].data(), regions[g], width);
           t = p == 0 ? std::max(t, arrival[b][g]) : composite(shader, g, std::max(t, arrival[b][g]));
         }
         ready[shader][g] = t;
       }
-      image[shader] = acc;
-      std::fill(owner.begin(), owner.end(), shader);
+      // The shader's pixels: each region of the output front to back, the
+      // regions in parallel, each layer only where it may hold anything.
+      vtkSMPTools::For(0, G, 1, [&](vtkIdType gb, vtkIdType ge) {
+        for (vtkIdType g = gb; g < ge; ++g)
+        {
+          const Region& r = regions[g];
+          for (int y = r.Y0; y < r.Y1; ++y)
+          {
+            std::fill(out + 4 * (static_cast<size_t>(y) * width + r.X0),
+              out + 4 * (static_cast<size_t>(y) * width + r.X1), 0.0f);
+          }
+          for (int p = 0; p < R; ++p)
+          {
+            const Region c = covered(order[p], r);
+            if (c.X0 < c.X1)
+            {
+              Over(out, out, view(order[p]), c, width);
+            }
+          }
+        }
+      });
+      std::fill(owner.begin(), owner.end(), -1);  // out holds the image
       break;
     }
     case LINEAR_CHAIN:
@@ -296,10 +339,10 @@ bool vtkCompositionNetworkSimulator::Run(int width, int height, const std::vecto
         std::fill(incoming.begin(), incoming.end(), 0.0f);
         for (int p = 0; p < R; ++p)
         {
-          Over(incoming.data(), incoming.data(), image[order[p]].data(), regions[g], width);
+          Over(incoming.data(), incoming.data(), view(order[p]), regions[g], width);
           t = p == 0 ? arrival[p] : composite(keeper, g, std::max(t, arrival[p]));
         }
-        Copy(image[keeper].data(), incoming.data(), regions[g], width);
+        Copy(writable(keeper), incoming.data(), regions[g], width);
         ready[keeper][g] = t;
         owner[g] = keeper;
         if (keeper != display)
@@ -312,7 +355,10 @@ bool vtkCompositionNetworkSimulator::Run(int width, int height, const std::vecto
   }
   for (int g = 0; g < G; ++g)
   {
-    Copy(out, image[owner[g]].data(), regions[g], width);
+    if (owner[g] >= 0)
+    {
+      Copy(out, view(owner[g]), regions[g], width);
+    }
   }
   this->FrameTime = 0.0;
   for (const Event& e : this->Events)

@@ -97,10 +97,18 @@ public:
    * Composites R layers (width * height * 4 premultiplied floats each) in
    * the front-to-back order `order` (board indices) through the topology
    * into out, and simulates the timeline; renderTimes (R seconds, or
-   * null for zeros) is when each board's layer is ready.
+   * null for zeros) is when each board's layer is ready.  coveredBoxes
+   * (4 ints a layer, x0 y0 x1 y1 inclusive; x0 > x1 for none, or null):
+   * outside its box a layer is known to be empty, and its pixels there are
+   * not touched (the timeline still sends every region, as PixelFlow's
+   * lock-step network does).  The layers are read, not copied, until a
+   * board composites into its own (the chain, tree, swap and direct
+   * topologies); the sequential send composites each region of the output
+   * in parallel.
    */
   bool Run(int width, int height, const std::vector<const float*>& layers,
-    const std::vector<int>& order, const double* renderTimes, float* out);
+    const std::vector<int>& order, const double* renderTimes, float* out,
+    const int* coveredBoxes = nullptr);
 
   /** Frame time of the last Run (the last event's end). */
   vtkGetMacro(FrameTime, double);

@@ -141,7 +141,8 @@ def boards_sweep(label, tets, prop, size, frames, boards_list, cost=1):
     n = tets.GetNumberOfCells()
     print("%s: %d tetrahedra at %dx%d, boards sweep, partition balanced by %s"
           % (label, n, size[0], size[1], ("cells", "projected area")[cost]))
-    print("  %6s %10s %12s %12s %12s %14s" % ("boards", "s/frame", "tets drawn/n", "balance", "max/mean", "PixelFlow f/s"))
+    print("  %6s %10s %12s %12s %12s %14s %14s" % ("boards", "s/frame", "tets drawn/n", "balance", "max/mean",
+                                                 "PixelFlow f/s", "composite ms"))
     for R in boards_list:
         f = tetflow.vtkCompositionNetworkImageFilter()
         f.SetInputData(tets)
@@ -152,12 +153,13 @@ def boards_sweep(label, tets, prop, size, frames, boards_list, cost=1):
         cam = make_camera(tets.GetBounds(), size[0], size[1], 30, 20, 1.3)
         f.SetCamera(cam)
         f.Update()  # warm-up: partition and caches
-        times = []
+        times, composite = [], []
         for _ in range(frames):
             cam.Azimuth(360.0 / frames)
             t0 = time.perf_counter()
             f.Update()
             times.append(time.perf_counter() - t0)
+            composite.append(f.GetCompositeTime())
         drawn = [f.GetBoardTetrahedra(r) for r in range(R)]
         tri = f.GetNumberOfTriangles() / max(1, sum(f.GetClassCount(c) for c in range(1, 5)))
         est = pixelflow_estimate(R, size[0], size[1], None, tri)
@@ -166,10 +168,12 @@ def boards_sweep(label, tets, prop, size, frames, boards_list, cost=1):
                "replication": sum(drawn) / max(1, f.GetNumberOfTetrahedra()),
                "load_balance_cost": f.GetLoadBalance(),
                "load_balance_tets": max(drawn) / (sum(drawn) / R) if sum(drawn) else 1.0,
-               "pixelflow_fps": 1.0 / max(slowest, est["composite_s"])}
+               "pixelflow_fps": 1.0 / max(slowest, est["composite_s"]),
+               "composite_seconds": sum(composite) / len(composite)}
         rows.append(row)
-        print("  %6d %10.4f %12.3f %12.3f %12.3f %14.1f" % (R, row["seconds_per_frame"], row["replication"],
-              row["load_balance_cost"], row["load_balance_tets"], row["pixelflow_fps"]))
+        print("  %6d %10.4f %12.3f %12.3f %12.3f %14.1f %14.1f" % (R, row["seconds_per_frame"], row["replication"],
+              row["load_balance_cost"], row["load_balance_tets"], row["pixelflow_fps"],
+              1000 * row["composite_seconds"]))
         sys.stdout.flush()
     return {"dataset": label, "tetrahedra": n, "size": list(size), "boards_sweep": rows}
 
