@@ -7,11 +7,12 @@
 // only then composites them into the image, in the order they came (that
 // is the visibility order at every pixel).  With AVX2: first every fragment
 // within one linear piece of the transfer function, eight at a time in
-// float; then the rest walked piece by piece, four at a time in double;
+// float; then the rest walked piece by piece, eight at a time in float;
 // pieces deeper than 2, and everything without AVX2, one at a time in the
-// scalar code.  All compute the formulas of tetflowRaySegmentIntegral.h;
-// the float one keeps its thin-segment weights (1 - Psi, 1 - zeta) as
-// series of their own, which lose no digits to cancellation.
+// scalar code, in double.  All compute the formulas of
+// tetflowRaySegmentIntegral.h; the float ones keep their thin-segment
+// weights (1 - Psi, 1 - zeta) as series of their own, which lose no digits
+// to cancellation.
 
 #ifndef tetflowFragmentBatch_h
 #define tetflowFragmentBatch_h

@@ -110,8 +110,7 @@ int ProjectionClass(const Vec2 q[4])
   return 0;
 }
 
-// The scan setups of up to four items of a tile (the tetrahedra's pixel
-// rectangles within it); false for those whose view arithmetic overflowed.
+// An item of a tile: a tetrahedron and its pixel rectangle within the tile.
 struct ItemSetup
 {
   int32_t Tet;

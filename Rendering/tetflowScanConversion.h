@@ -60,7 +60,6 @@ struct ScanScratch
 {
   std::vector<float> DI, DJ;  // offsets from the rectangle's corner
   std::vector<int32_t> Pixel;
-  std::vector<double> XMin, XMax;  // per row, the silhouette's extent
 };
 
 /** The image and its per-pixel ray data, shared by all tetrahedra. */
