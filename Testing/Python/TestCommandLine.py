@@ -91,3 +91,27 @@ with tempfile.TemporaryDirectory() as tmp:
         if ok:
             check(json.load(open(report))["tetrahedra"] > 0, "%s: tetrahedra in the report" % name)
             os.unlink(out)
+
+    # tetflow bench runs and reports what the README says it reports (no
+    # timing is asserted: speed is measured by the benchmark, not tested).
+    bench = os.path.join(tmp, "bench.json")
+    spx = os.path.join(DATA, "spx", "spx.off")
+    rc, so, se = tetflow("bench", spx, "--mappers", "tetflow,raycast", "--frames", "1", "--size", "64x64",
+                         "--json", bench)
+    check(rc == 0, "bench runs TetFlow and the ray caster side by side (%s)" % se.strip()[-200:])
+    if rc == 0:
+        row = json.load(open(bench))["results"][0]
+        ours, theirs = row["mappers"]["tetflow"], row["mappers"]["raycast"]
+        check(row["tetrahedra"] == 12936 and ours["seconds_per_frame"] > 0 and theirs["time_vs_tetflow"] > 0,
+              "bench: seconds a frame and the ray caster's time relative to TetFlow's")
+        check(ours["fragments_per_tet"] > 0 and ours["renderer_bytes_per_tet"] > 0
+              and ours["preprocessed_bytes_per_tet"] > 0,
+              "bench: fragments a tet and bytes a tet (%.0f + %.0f)" % (ours["renderer_bytes_per_tet"],
+                                                                       ours["preprocessed_bytes_per_tet"]))
+    rc, so, se = tetflow("bench", spx, "--boards", "1,4", "--frames", "1", "--size", "64x64", "--json", bench)
+    check(rc == 0, "bench --boards runs (%s)" % se.strip()[-200:])
+    if rc == 0:
+        rows = json.load(open(bench))["results"][0]["boards_sweep"]
+        check([r["boards"] for r in rows] == [1, 4] and rows[0]["composite_seconds"] == 0
+              and rows[1]["composite_seconds"] > 0,
+              "bench --boards: one board composites nothing, four composite through the network")
