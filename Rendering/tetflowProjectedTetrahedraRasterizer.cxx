@@ -14,7 +14,6 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <limits>
 
 namespace tetflow
@@ -117,35 +116,6 @@ struct ItemSetup
   int X0, Y0, X1, Y1;
 };
 
-TETFLOW_ALWAYS_INLINE void FillScanSetup(const double* planes, int stride, int lane, ScanSetup& out)
-{
-  // planes: Num[4][3], Den[4][3], S[3], T[3], TRef, each `stride` lanes apart.
-  int k = 0;
-  for (int m = 0; m < 4; ++m)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      out.Num[m][c] = static_cast<float>(planes[(k++) * stride + lane]);
-    }
-  }
-  for (int m = 0; m < 4; ++m)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      out.Den[m][c] = static_cast<float>(planes[(k++) * stride + lane]);
-    }
-  }
-  for (int c = 0; c < 3; ++c)
-  {
-    out.S[c] = static_cast<float>(planes[(k++) * stride + lane]);
-  }
-  for (int c = 0; c < 3; ++c)
-  {
-    out.T[c] = static_cast<float>(planes[(k++) * stride + lane]);
-  }
-  out.TRef = static_cast<float>(planes[k * stride + lane]);
-}
-
 // The inputs of up to four items, lane by lane: vertices, the scalar at
 // the first, its gradient, the rectangle's corner and middle.
 struct LaneInputs
@@ -178,37 +148,39 @@ void GatherInputs(const TileContext& ctx, const ItemSetup* items, int lanes, Lan
   }
 }
 
-// PlaneValues values per lane, value k of lane l at planes[k * lanes + l]:
-// Num[4][3], Den[4][3], S[3], T[3], TRef.
+// The plane values of a tetrahedron, in one order for the set-up that
+// writes them (ScanPlanes, per lane) and the scan conversion that reads
+// them (ScanSetup): Num[4][3], Den[4][3], S[3], T[3], TRef; value k of
+// lane l sits at planes[k * lanes + l].
 constexpr int PlaneValues = 31;
 
-template <typename R, typename Store>
-TETFLOW_ALWAYS_INLINE void StorePlanes(const ScanPlanes<R>& out, Store store)
+template <typename Planes, typename Visit>
+TETFLOW_ALWAYS_INLINE void ForEachPlaneValue(Planes& p, Visit visit)
 {
   int k = 0;
   for (int m = 0; m < 4; ++m)
   {
     for (int c = 0; c < 3; ++c)
     {
-      store(k++, out.Num[m][c]);
+      visit(k++, p.Num[m][c]);
     }
   }
   for (int m = 0; m < 4; ++m)
   {
     for (int c = 0; c < 3; ++c)
     {
-      store(k++, out.Den[m][c]);
+      visit(k++, p.Den[m][c]);
     }
   }
   for (int c = 0; c < 3; ++c)
   {
-    store(k++, out.S[c]);
+    visit(k++, p.S[c]);
   }
   for (int c = 0; c < 3; ++c)
   {
-    store(k++, out.T[c]);
+    visit(k++, p.T[c]);
   }
-  store(k, out.TRef);
+  visit(k, p.TRef);
 }
 
 bool SetupOne(const TileContext& ctx, const ItemSetup& item, double* planes)
@@ -230,7 +202,7 @@ bool SetupOne(const TileContext& ctx, const ItemSetup& item, double* planes)
   ScanPlanes<double> out;
   const bool valid = ComputeScanPlanes<double>(
     *ctx.Frame, p, in.S0[0], g, in.X0[0], in.Y0[0], in.IC[0], in.JC[0], out);
-  StorePlanes(out, [planes](int k, double x) { planes[k] = x; });
+  ForEachPlaneValue(out, [planes](int k, double x) { planes[k] = x; });
   return valid;
 }
 
@@ -255,7 +227,7 @@ TETFLOW_AVX2 int SetupFour(const TileContext& ctx, const ItemSetup* items, doubl
   ScanPlanes<Lanes4> out;
   const Lanes4 valid = ComputeScanPlanes<Lanes4>(*ctx.Frame, p, _mm256_loadu_pd(in.S0), g,
     _mm256_loadu_pd(in.X0), _mm256_loadu_pd(in.Y0), _mm256_loadu_pd(in.IC), _mm256_loadu_pd(in.JC), out);
-  StorePlanes(out, [planes](int k, Lanes4 x) TETFLOW_AVX2 { _mm256_storeu_pd(planes + 4 * k, x.V); });
+  ForEachPlaneValue(out, [planes](int k, Lanes4 x) TETFLOW_AVX2 { _mm256_storeu_pd(planes + 4 * k, x.V); });
   return _mm256_movemask_pd(valid.V);
 }
 #endif
@@ -332,7 +304,8 @@ struct TileWorker
           {
             // Steps III-VI over the tetrahedron's pixels within this tile.
             ScanSetup scan;
-            FillScanSetup(stride == 4 ? planes : planes + PlaneValues * lane, stride, stride == 4 ? lane : 0, scan);
+            const double* mine = stride == 4 ? planes + lane : planes + PlaneValues * lane;
+            ForEachPlaneValue(scan, [mine, stride](int k, float& x) { x = static_cast<float>(mine[k * stride]); });
             scan.X0 = it.X0;
             scan.Y0 = it.Y0;
             scan.X1 = it.X1;
