@@ -198,8 +198,8 @@ void vtkCompositionNetworkVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     std::fill(dst, dst + 4 * cw, static_cast<unsigned char>(0));
     if (hi >= lo)
     {
-      std::copy(&this->RowBytes[4 * (static_cast<size_t>(j + y0) * w + lo)],
-        &this->RowBytes[4 * (static_cast<size_t>(j + y0) * w + hi + 1)], dst + 4 * (lo - x0));
+      const unsigned char* row = this->RowBytes.data() + 4 * static_cast<size_t>(j + y0) * w;
+      std::copy(row + 4 * lo, row + 4 * (hi + 1), dst + 4 * (lo - x0));
     }
   }
 
