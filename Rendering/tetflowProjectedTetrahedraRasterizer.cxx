@@ -471,12 +471,13 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
     }
   }
   vtkSMPThreadLocal<std::vector<std::pair<int32_t, int32_t>>> found;
+  Hit* const base = hits.data();  // null when nothing was hit: never indexed then
   vtkSMPTools::For(0, static_cast<vtkIdType>(npix), [&](vtkIdType begin, vtkIdType end) {
     std::vector<std::pair<int32_t, int32_t>>& out = found.Local();
     for (vtkIdType pix = begin; pix < end; ++pix)
     {
-      Hit* first = &hits[0] + this->HitStart[pix];
-      Hit* last = &hits[0] + this->HitStart[pix + 1];
+      Hit* first = base + this->HitStart[pix];
+      Hit* last = base + this->HitStart[pix + 1];
       if (last - first < 2)
       {
         continue;  // no leaving followed by entering
