@@ -85,6 +85,11 @@ bool PreparedMesh::Build(vtkDataSet* input, vtkDataArray* scalars, std::string& 
     error = "more than 2^31 points";
     return false;
   }
+  if (nc >= (vtkIdType(1) << 29))
+  {
+    error = "more than 2^29 cells";  // 4 faces a tetrahedron indexed in int32
+    return false;
+  }
   this->NumberOfPoints = np;
   this->Points.resize(3 * np);
   for (vtkIdType i = 0; i < np; ++i)
@@ -434,7 +439,7 @@ size_t PreparedMesh::MemoryBytes() const
 {
   std::lock_guard<std::mutex> guard(this->Lock);
   return VectorBytes(this->Points, this->Tets, this->CellIds, this->Scalars, this->SphereCache,
-    this->CentroidCache, this->GradientCache, this->NeighborCache, this->NeighborFaceCache);
+    this->CentroidCache, this->GradientCache, this->NeighborCache, this->NeighborFaceCache, this->BoundaryFaceCache);
 }
 
 const std::vector<int32_t>& PreparedMesh::Neighbors() const
@@ -507,7 +512,23 @@ const std::vector<int32_t>& PreparedMesh::Neighbors() const
       }
     }
   });
+  this->BoundaryFaceCache.clear();
+  for (vtkIdType f = 0; f < 4 * n; ++f)
+  {
+    if (this->NeighborCache[f] < 0)
+    {
+      this->BoundaryFaceCache.push_back(static_cast<int32_t>(f));
+    }
+  }
+  this->BoundaryFaceCache.shrink_to_fit();
   return this->NeighborCache;
+}
+
+const std::vector<int32_t>& PreparedMesh::BoundaryFaces() const
+{
+  this->Neighbors();
+  std::lock_guard<std::mutex> guard(this->Lock);
+  return this->BoundaryFaceCache;
 }
 
 const std::vector<uint8_t>& PreparedMesh::NeighborFaces() const

@@ -60,6 +60,9 @@ struct PreparedMesh
   /** For each face (4 per tet) with a neighbour, which face of the
    *  neighbour it is (0..3); 255 without one. */
   const std::vector<uint8_t>& NeighborFaces() const;
+  /** The faces without a neighbour, each as 4 * tet + the opposite vertex,
+   *  in increasing order. */
+  const std::vector<int32_t>& BoundaryFaces() const;
   /** Interior faces whose opposite vertex lies inside or on the other tet's
    *  circumsphere, by exact predicates (vtkDelaunayCheck): zero when the
    *  circumscribing-sphere order is exact. */
@@ -76,6 +79,7 @@ private:
   mutable std::vector<float> GradientCache;
   mutable std::vector<int32_t> NeighborCache;
   mutable std::vector<uint8_t> NeighborFaceCache;
+  mutable std::vector<int32_t> BoundaryFaceCache;
   mutable vtkIdType ViolationCache = -1;
 };
 

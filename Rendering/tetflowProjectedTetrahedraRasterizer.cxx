@@ -371,107 +371,107 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
   // by (pixel, t), a face left followed by a face entered is a gap in the
   // mesh along that ray: the cell left must come before the cell entered.
   const RayFrame& rf = *static_cast<const RayFrame*>(frame);
-  const std::vector<int32_t>& nb = mesh.Neighbors();
-  struct Hit
-  {
-    int32_t Pixel;
-    float T;
-    int32_t Tet;  // >= 0 entering, -(tet + 1) leaving
-  };
+  using Hit = BoundaryHit;
+  const std::vector<int32_t>& boundary = mesh.BoundaryFaces();
   vtkSMPThreadLocal<std::vector<Hit>> local;
-  vtkSMPTools::For(0, mesh.NumberOfTets, [&](vtkIdType begin, vtkIdType end) {
+  vtkSMPTools::For(0, static_cast<vtkIdType>(boundary.size()), [&](vtkIdType begin, vtkIdType end) {
     std::vector<Hit>& hits = local.Local();
-    for (vtkIdType t = begin; t < end; ++t)
+    for (vtkIdType b = begin; b < end; ++b)
     {
+      const int32_t t = boundary[b] / 4, k = boundary[b] % 4;
       const int32_t* v = &mesh.Tets[4 * t];
-      for (int k = 0; k < 4; ++k)
+      const int32_t f[3] = { v[(k + 1) % 4], v[(k + 2) % 4], v[(k + 3) % 4] };
+      if (this->NearClip[f[0]] < 0.0f || this->NearClip[f[1]] < 0.0f || this->NearClip[f[2]] < 0.0f)
       {
-        if (nb[4 * t + k] >= 0)
+        continue;  // crosses the near plane: no reliable projection
+      }
+      Vec2 q[3];
+      for (int m = 0; m < 3; ++m)
+      {
+        q[m] = { this->Screen[2 * f[m]], this->Screen[2 * f[m] + 1] };
+      }
+      double area = Orient(q[0], q[1], q[2]);
+      if (area == 0.0)
+      {
+        continue;
+      }
+      double nc[3], dc[3];
+      FacePlaneOf<double>(&mesh.Points[3 * f[0]], &mesh.Points[3 * f[1]], &mesh.Points[3 * f[2]],
+        &mesh.Points[3 * v[k]], rf, nc, dc);
+      const Affine num{ nc[0], nc[1], nc[2] }, den{ dc[0], dc[1], dc[2] };
+      if (area < 0.0)
+      {
+        std::swap(q[1], q[2]);
+      }
+      const int x0 = std::max(0, static_cast<int>(std::ceil(std::min({ q[0].X, q[1].X, q[2].X }))));
+      const int x1 = std::min(width - 1, static_cast<int>(std::floor(std::max({ q[0].X, q[1].X, q[2].X }))));
+      const int y0 = std::max(0, static_cast<int>(std::ceil(std::min({ q[0].Y, q[1].Y, q[2].Y }))));
+      const int y1 = std::min(height - 1, static_cast<int>(std::floor(std::max({ q[0].Y, q[1].Y, q[2].Y }))));
+      for (int j = y0; j <= y1; ++j)
+      {
+        for (int i = x0; i <= x1; ++i)
         {
-          continue;
-        }
-        const int32_t f[3] = { v[(k + 1) % 4], v[(k + 2) % 4], v[(k + 3) % 4] };
-        if (this->NearClip[f[0]] < 0.0f || this->NearClip[f[1]] < 0.0f || this->NearClip[f[2]] < 0.0f)
-        {
-          continue;  // crosses the near plane: no reliable projection
-        }
-        Vec2 q[3];
-        for (int m = 0; m < 3; ++m)
-        {
-          q[m] = { this->Screen[2 * f[m]], this->Screen[2 * f[m] + 1] };
-        }
-        double area = Orient(q[0], q[1], q[2]);
-        if (area == 0.0)
-        {
-          continue;
-        }
-        double nc[3], dc[3];
-        FacePlaneOf<double>(&mesh.Points[3 * f[0]], &mesh.Points[3 * f[1]], &mesh.Points[3 * f[2]],
-          &mesh.Points[3 * v[k]], rf, nc, dc);
-        const Affine num{ nc[0], nc[1], nc[2] }, den{ dc[0], dc[1], dc[2] };
-        if (area < 0.0)
-        {
-          std::swap(q[1], q[2]);
-        }
-        const int x0 = std::max(0, static_cast<int>(std::ceil(std::min({ q[0].X, q[1].X, q[2].X }))));
-        const int x1 = std::min(width - 1, static_cast<int>(std::floor(std::max({ q[0].X, q[1].X, q[2].X }))));
-        const int y0 = std::max(0, static_cast<int>(std::ceil(std::min({ q[0].Y, q[1].Y, q[2].Y }))));
-        const int y1 = std::min(height - 1, static_cast<int>(std::floor(std::max({ q[0].Y, q[1].Y, q[2].Y }))));
-        for (int j = y0; j <= y1; ++j)
-        {
-          for (int i = x0; i <= x1; ++i)
+          const Vec2 p = { static_cast<double>(i), static_cast<double>(j) };
+          if (Orient(q[0], q[1], p) < 0.0 || Orient(q[1], q[2], p) < 0.0 || Orient(q[2], q[0], p) < 0.0)
           {
-            const Vec2 p = { static_cast<double>(i), static_cast<double>(j) };
-            if (Orient(q[0], q[1], p) < 0.0 || Orient(q[1], q[2], p) < 0.0 || Orient(q[2], q[0], p) < 0.0)
-            {
-              continue;
-            }
-            const double dn = den(i, j);
-            if (dn == 0.0)
-            {
-              continue;
-            }
-            const double tt = num(i, j) / dn;
-            if (tt < 0.0 || tt > 1.0)
-            {
-              continue;
-            }
-            const int32_t tet = static_cast<int32_t>(t);
-            hits.push_back({ j * width + i, static_cast<float>(tt), dn < 0.0 ? tet : -(tet + 1) });
+            continue;
           }
+          const double dn = den(i, j);
+          if (dn == 0.0)
+          {
+            continue;
+          }
+          const double tt = num(i, j) / dn;
+          if (tt < 0.0 || tt > 1.0)
+          {
+            continue;
+          }
+          hits.push_back({ j * width + i, static_cast<float>(tt), dn < 0.0 ? t : -(t + 1) });
         }
       }
     }
   });
-  // Hits by pixel (a counting sort), then each pixel's few by t.
+  // Hits by pixel (a counting sort, the lists' hits counted and placed in
+  // parallel: the order within a pixel is then sorted by t and cell, so the
+  // result does not depend on the threads).  HitStart[p] first counts the
+  // hits of pixel p, then ends them, then starts them: each hit placed
+  // takes the slot below.
   const size_t npix = static_cast<size_t>(width) * height;
   this->HitStart.assign(npix + 1, 0);
+  std::vector<std::vector<Hit>*> lists;
   size_t total = 0;
   for (auto& h : local)
   {
-    for (const Hit& hit : h)
-    {
-      ++this->HitStart[hit.Pixel + 1];
-    }
+    lists.push_back(&h);
     total += h.size();
   }
-  for (size_t i = 0; i < npix; ++i)
-  {
-    this->HitStart[i + 1] += this->HitStart[i];
-  }
-  std::vector<Hit> hits(total);
-  {
-    std::vector<int32_t> fill(this->HitStart.begin(), this->HitStart.end() - 1);
-    for (auto& h : local)
+  int32_t* const start = this->HitStart.data();
+  vtkSMPTools::For(0, static_cast<vtkIdType>(lists.size()), 1, [&](vtkIdType lb, vtkIdType le) {
+    for (vtkIdType l = lb; l < le; ++l)
     {
-      for (const Hit& hit : h)
+      for (const Hit& hit : *lists[l])
       {
-        hits[fill[hit.Pixel]++] = hit;
+        __atomic_fetch_add(start + hit.Pixel, 1, __ATOMIC_RELAXED);
       }
     }
+  });
+  for (size_t i = 1; i < npix; ++i)
+  {
+    start[i] += start[i - 1];
   }
+  start[npix] = static_cast<int32_t>(total);
+  this->Hits.resize(total);
+  Hit* const base = this->Hits.data();  // null when nothing was hit: never indexed then
+  vtkSMPTools::For(0, static_cast<vtkIdType>(lists.size()), 1, [&](vtkIdType lb, vtkIdType le) {
+    for (vtkIdType l = lb; l < le; ++l)
+    {
+      for (const Hit& hit : *lists[l])
+      {
+        base[__atomic_sub_fetch(start + hit.Pixel, 1, __ATOMIC_RELAXED)] = hit;
+      }
+    }
+  });
   vtkSMPThreadLocal<std::vector<std::pair<int32_t, int32_t>>> found;
-  Hit* const base = hits.data();  // null when nothing was hit: never indexed then
   vtkSMPTools::For(0, static_cast<vtkIdType>(npix), [&](vtkIdType begin, vtkIdType end) {
     std::vector<std::pair<int32_t, int32_t>>& out = found.Local();
     for (vtkIdType pix = begin; pix < end; ++pix)
@@ -523,7 +523,7 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
 
 size_t ProjectedTetrahedraRasterizer::MemoryBytes() const
 {
-  return VectorBytes(this->Constraints, this->HitStart, this->Screen, this->NearClip, this->FarClip,
+  return VectorBytes(this->Constraints, this->HitStart, this->Hits, this->Screen, this->NearClip, this->FarClip,
     this->Order, this->PixelBox, this->Clipped, this->TileStart, this->TileItems, this->ChunkCount,
     this->RayLength, this->MinT, this->MaxT);
 }
