@@ -397,6 +397,7 @@ void FragmentBatch::Flush(const TransferFunction& tf, float* rgba)
       IntegrateOne(tf, *this, k);
     }
   }
+  bool opaque = false;
   for (int k = 0; k < this->Count; ++k)
   {
     float* out = rgba + 4 * static_cast<size_t>(this->Pixel[k]);
@@ -405,7 +406,9 @@ void FragmentBatch::Flush(const TransferFunction& tf, float* rgba)
     out[1] += remaining * this->Color[1][k];
     out[2] += remaining * this->Color[2][k];
     out[3] = std::min(1.0f, out[3] + remaining * this->Color[3][k]);
+    opaque |= out[3] >= Opaque;
   }
+  this->SawOpaque = this->SawOpaque || opaque;
   this->Count = 0;
 }
 }

@@ -28,7 +28,13 @@ struct FragmentBatch
   static constexpr int Capacity = 512;
   // Room past Capacity for a whole vector of 8 lanes written at Count.
   static constexpr int Slack = 8;
+  /** Opacity from which a pixel takes no more fragments. */
+  static constexpr float Opaque = 0.9999999f;
   int Count = 0;
+  /** Whether a flush made a pixel opaque: until then scan conversion need
+   *  not read the pixels' opacity (a batch composites into pixels no other
+   *  batch touches during a frame). */
+  bool SawOpaque = false;
   int32_t Pixel[Capacity + Slack];
   float Front[Capacity + Slack];   // scalar where the ray enters the segment
   float Back[Capacity + Slack];    // and where it leaves

@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 namespace tetflow
 {
@@ -716,32 +717,13 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
     this->Progress(0.1);
   }
 
-  // Step II: visibility sort.
-  t0 = Now();
-  const ViewPoint view = vtkTetFlowVisibilitySort::MakeViewPoint(camera, modelToWorld);
-  if (sort->UsesRayConstraints())
-  {
-    this->FindRayConstraints(mesh, &rf, width, height);
-    sort->SetRayConstraints(&this->Constraints);
-  }
-  sort->ComputeOrder(mesh, view, this->Order);
-  sort->SetRayConstraints(nullptr);
-  stats.RayConstraints = static_cast<vtkIdType>(this->Constraints.size());
-  stats.CycleBreaks = sort->GetNumberOfCycleBreaks();
-  stats.SortSeconds = Now() - t0;
-  if (this->Progress)
-  {
-    this->Progress(0.3);
-  }
-
-  // Bin the order into tiles.
-  t0 = Now();
-  const int ts = std::max(4, this->TileSize);
-  const int tilesX = (width + ts - 1) / ts, tilesY = (height + ts - 1) / ts;
+  // Each tetrahedron's pixel box (and whether it crosses the near plane):
+  // independent of the order, so computed on a thread of its own while the
+  // sort runs, whose relaxation of in-degrees is serial.
   const vtkIdType nt = mesh.NumberOfTets;
   this->PixelBox.resize(4 * nt);
   this->Clipped.resize(nt);
-  vtkSMPTools::For(0, nt, [&](vtkIdType b, vtkIdType e) {
+  auto pixelBoxes = [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType t = b; t < e; ++t)
     {
       const int32_t* v = &mesh.Tets[4 * t];
@@ -828,7 +810,31 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
       box[2] = static_cast<int32_t>(std::min<double>(width - 1, x1));
       box[3] = static_cast<int32_t>(std::min<double>(height - 1, y1));
     }
-  });
+  };
+  // Step II: visibility sort.
+  t0 = Now();
+  const ViewPoint view = vtkTetFlowVisibilitySort::MakeViewPoint(camera, modelToWorld);
+  std::thread boxes([&] { pixelBoxes(0, nt); });
+  if (sort->UsesRayConstraints())
+  {
+    this->FindRayConstraints(mesh, &rf, width, height);
+    sort->SetRayConstraints(&this->Constraints);
+  }
+  sort->ComputeOrder(mesh, view, this->Order);
+  boxes.join();
+  sort->SetRayConstraints(nullptr);
+  stats.RayConstraints = static_cast<vtkIdType>(this->Constraints.size());
+  stats.CycleBreaks = sort->GetNumberOfCycleBreaks();
+  stats.SortSeconds = Now() - t0;
+  if (this->Progress)
+  {
+    this->Progress(0.3);
+  }
+
+  // Bin the order into tiles.
+  t0 = Now();
+  const int ts = std::max(4, this->TileSize);
+  const int tilesX = (width + ts - 1) / ts, tilesY = (height + ts - 1) / ts;
   // The order cut into chunks, counted per tile in parallel; each chunk
   // then writes its entries after those of the chunks before it, so every
   // tile's list is in the visibility order.

@@ -10,7 +10,7 @@ namespace tetflow
 {
 namespace
 {
-constexpr float Opaque = 0.9999999f;
+constexpr float Opaque = FragmentBatch::Opaque;
 
 // The pixels to test, row by row: within the rectangle and, where the
 // projection is known, within its convex hull, whose intersection with a
@@ -22,7 +22,9 @@ constexpr float Opaque = 0.9999999f;
 // fragments.
 struct Segments
 {
-  double Low[6], High[6], X[6], Y[6], Slope[6], Other[6];  // Other: the far end's x if horizontal
+  // Other: the far end's x if horizontal.  (Room for eight: the vector
+  // version writes four at a time.)
+  double Low[8], High[8], X[8], Y[8], Slope[8], Other[8];
   int Count = 0;
 };
 
@@ -135,7 +137,7 @@ void ScanScalar(const ScanSetup& p, const ScanTarget& target, const ScanScratch&
         empty = empty || num < 0.0f;
       }
     }
-    if (empty || !(hi > lo) || target.RGBA[4 * static_cast<size_t>(pix) + 3] >= Opaque)
+    if (empty || !(hi > lo) || (batch.SawOpaque && target.RGBA[4 * static_cast<size_t>(pix) + 3] >= Opaque))
     {
       continue;
     }
@@ -189,6 +191,41 @@ TETFLOW_AVX2 inline __m256 Affine8(const float* f, __m256 di, __m256 dj)
     _mm256_mul_ps(_mm256_set1_ps(f[1]), di));
 }
 
+// SilhouetteSegments for all six pairs at once, without branches: the
+// same values for the segments it keeps; the others cross no row of the
+// rectangle, so they change no row's span.
+TETFLOW_AVX2 inline void SilhouetteSegmentsAVX2(const ScanSetup& p, Segments& seg)
+{
+  static const int first[6] = { 0, 0, 0, 1, 1, 2 }, second[6] = { 1, 2, 3, 2, 3, 3 };
+  for (int half = 0; half < 2; ++half)
+  {
+    double ax[4], ay[4], bx[4], by[4];
+    for (int lane = 0; lane < 4; ++lane)
+    {
+      const int k = std::min(5, 4 * half + lane);
+      ax[lane] = p.Q[first[k]][0];
+      ay[lane] = p.Q[first[k]][1];
+      bx[lane] = p.Q[second[k]][0];
+      by[lane] = p.Q[second[k]][1];
+    }
+    const __m256d axv = _mm256_loadu_pd(ax), ayv = _mm256_loadu_pd(ay);
+    const __m256d bxv = _mm256_loadu_pd(bx), byv = _mm256_loadu_pd(by);
+    const __m256d flip = _mm256_cmp_pd(byv, ayv, _CMP_LT_OQ);
+    const __m256d ux = _mm256_blendv_pd(axv, bxv, flip), uy = _mm256_blendv_pd(ayv, byv, flip);
+    const __m256d vx = _mm256_blendv_pd(bxv, axv, flip), vy = _mm256_blendv_pd(byv, ayv, flip);
+    const __m256d horizontal = _mm256_cmp_pd(uy, vy, _CMP_EQ_OQ);
+    const __m256d slope = _mm256_blendv_pd(
+      _mm256_div_pd(_mm256_sub_pd(vx, ux), _mm256_sub_pd(vy, uy)), _mm256_setzero_pd(), horizontal);
+    _mm256_storeu_pd(seg.Low + 4 * half, uy);
+    _mm256_storeu_pd(seg.High + 4 * half, vy);
+    _mm256_storeu_pd(seg.X + 4 * half, ux);
+    _mm256_storeu_pd(seg.Y + 4 * half, uy);
+    _mm256_storeu_pd(seg.Slope + 4 * half, slope);
+    _mm256_storeu_pd(seg.Other + 4 * half, _mm256_blendv_pd(ux, vx, horizontal));
+  }
+  seg.Count = 6;
+}
+
 // CandidatePixels four rows at a time.
 TETFLOW_AVX2 int CandidatePixelsAVX2(const ScanSetup& p, int width, ScanScratch& scratch)
 {
@@ -196,7 +233,7 @@ TETFLOW_AVX2 int CandidatePixelsAVX2(const ScanSetup& p, int width, ScanScratch&
   Segments seg;
   if (p.HasSilhouette)
   {
-    SilhouetteSegments(p, seg);
+    SilhouetteSegmentsAVX2(p, seg);
   }
   const __m256d rowOffsets = _mm256_setr_pd(0, 1, 2, 3);
   const __m256 laneOffsets = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7);
@@ -271,7 +308,9 @@ TETFLOW_AVX2 void ScanAVX2(const ScanSetup& p, const ScanTarget& target, ScanScr
     lo = _mm256_sub_ps(lo, tref);
     hi = _mm256_sub_ps(hi, tref);
     // Fetched first, so that their latency overlaps the divisions.
-    const __m256 alpha = _mm256_mask_i32gather_ps(zero, target.RGBA + 3, _mm256_slli_epi32(pix, 2), inList, 4);
+    const __m256 alpha = batch.SawOpaque
+      ? _mm256_mask_i32gather_ps(zero, target.RGBA + 3, _mm256_slli_epi32(pix, 2), inList, 4)
+      : zero;
     const __m256 rayLength = _mm256_mask_i32gather_ps(zero, target.RayLength, pix, inList, 4);
     __m256 empty = zero;
     for (int m = 0; m < 4; ++m)

@@ -7,6 +7,7 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <climits>
 #include <functional>
 
 vtkStandardNewMacro(vtkTopologicalVisibilitySort);
@@ -152,37 +153,34 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
       }
       cell.InDegree = front;
       cell.Behind = static_cast<uint8_t>(behind | (inFront << 4));
-      cell.Done = 0;
+      cell.Flags = 0;
     }
   });
 
-  // The ray constraints: each adds one to the in-degree of its second cell.
-  this->ExtraNextStart.assign(n + 1, 0);
-  this->ExtraPrevStart.assign(n + 1, 0);
-  const auto* extra = this->RayConstraints;
-  if (extra)
+  // The ray constraints: each adds one to the in-degree of its second
+  // cell; kept by first and by second cell for the lookups below.
+  this->ExtraByFirst.clear();
+  this->ExtraBySecond.clear();
+  if (this->RayConstraints)
   {
-    for (const auto& e : *extra)
+    for (const auto& e : *this->RayConstraints)
     {
-      ++this->ExtraNextStart[e.first + 1];
-      ++this->ExtraPrevStart[e.second + 1];
+      this->ExtraByFirst.emplace_back(e.first, e.second);
+      this->ExtraBySecond.emplace_back(e.second, e.first);
       ++cells[e.second].InDegree;
+      cells[e.first].Flags |= HasNext;
+      cells[e.second].Flags |= HasPrev;
     }
-    for (vtkIdType t = 0; t < n; ++t)
-    {
-      this->ExtraNextStart[t + 1] += this->ExtraNextStart[t];
-      this->ExtraPrevStart[t + 1] += this->ExtraPrevStart[t];
-    }
-    this->ExtraNext.resize(extra->size());
-    this->ExtraPrev.resize(extra->size());
-    std::vector<int32_t> fillNext(this->ExtraNextStart.begin(), this->ExtraNextStart.end() - 1);
-    std::vector<int32_t> fillPrev(this->ExtraPrevStart.begin(), this->ExtraPrevStart.end() - 1);
-    for (const auto& e : *extra)
-    {
-      this->ExtraNext[fillNext[e.first]++] = e.second;
-      this->ExtraPrev[fillPrev[e.second]++] = e.first;
-    }
+    std::sort(this->ExtraByFirst.begin(), this->ExtraByFirst.end());
+    std::sort(this->ExtraBySecond.begin(), this->ExtraBySecond.end());
   }
+  // The other cells of the constraints whose first (in ExtraByFirst) or
+  // second (in ExtraBySecond) cell is c.
+  auto extraOf = [](const std::vector<std::pair<int32_t, int32_t>>& list, int32_t c) {
+    const auto lo = std::lower_bound(list.begin(), list.end(), std::make_pair(c, INT32_MIN));
+    const auto hi = std::lower_bound(lo, list.end(), std::make_pair(c + 1, INT32_MIN));
+    return std::make_pair(lo, hi);
+  };
 
   // Kahn's algorithm, the nearest ready cell (by power distance) first:
   // where the relations leave the order open (rays through an edge or a
@@ -219,7 +217,7 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
     while (ready.Pop(rank))
     {
       const int32_t c = this->ByKey[rank];
-      if (!cells[c].Done)
+      if (!(cells[c].Flags & Done))
       {
         t = c;
         break;
@@ -237,32 +235,41 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
         haveVisit = true;
         this->Visit.assign(n, 0);
       }
-      while (cells[this->ByKey[cursor]].Done)
+      while (cells[this->ByKey[cursor]].Flags & Done)
       {
         ++cursor;
       }
       ++this->NumberOfCycleBreaks;
       const int32_t stamp = static_cast<int32_t>(this->NumberOfCycleBreaks);
+      // A cell in front of c not yet emitted (and, if `onCycle`, visited).
+      auto inFrontOf = [&](int32_t c, bool onCycle) {
+        for (int k = 0; k < 4; ++k)
+        {
+          const int32_t u = cells[c].Neighbor[k];
+          if ((cells[c].Behind & (1u << (4 + k))) && !(cells[u].Flags & Done) &&
+            (!onCycle || this->Visit[u] == stamp))
+          {
+            return u;
+          }
+        }
+        if (cells[c].Flags & HasPrev)
+        {
+          const auto range = extraOf(this->ExtraBySecond, c);
+          for (auto e = range.first; e != range.second; ++e)
+          {
+            if (!(cells[e->second].Flags & Done) && (!onCycle || this->Visit[e->second] == stamp))
+            {
+              return e->second;
+            }
+          }
+        }
+        return -1;
+      };
       int32_t c = this->ByKey[cursor];
       while (this->Visit[c] != stamp)
       {
         this->Visit[c] = stamp;
-        int32_t next = -1;
-        for (int k = 0; k < 4 && next < 0; ++k)
-        {
-          const int32_t u = cells[c].Neighbor[k];
-          if ((cells[c].Behind & (1u << (4 + k))) && !cells[u].Done)
-          {
-            next = u;
-          }
-        }
-        for (int32_t e = this->ExtraPrevStart[c]; e < this->ExtraPrevStart[c + 1] && next < 0; ++e)
-        {
-          if (!cells[this->ExtraPrev[e]].Done)
-          {
-            next = this->ExtraPrev[e];
-          }
-        }
+        const int32_t next = inFrontOf(c, false);
         if (next < 0)
         {
           break;  // cannot happen while c waits; guard against it anyway
@@ -274,23 +281,7 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
       int32_t d = c;
       for (vtkIdType guard = 0; guard < n; ++guard)
       {
-        int32_t next = -1;
-        for (int k = 0; k < 4 && next < 0; ++k)
-        {
-          const int32_t u = cells[d].Neighbor[k];
-          if ((cells[d].Behind & (1u << (4 + k))) && !cells[u].Done && this->Visit[u] == stamp)
-          {
-            next = u;
-          }
-        }
-        for (int32_t e = this->ExtraPrevStart[d]; e < this->ExtraPrevStart[d + 1] && next < 0; ++e)
-        {
-          const int32_t u = this->ExtraPrev[e];
-          if (!cells[u].Done && this->Visit[u] == stamp)
-          {
-            next = u;
-          }
-        }
+        const int32_t next = inFrontOf(d, true);
         if (next < 0 || next == c)
         {
           break;
@@ -303,14 +294,14 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
       }
     }
     KahnCell& cell = cells[t];
-    cell.Done = 1;
+    cell.Flags |= Done;
     frontToBack.push_back(t);
     for (int k = 0; k < 4; ++k)
     {
       if (cell.Behind & (1u << k))
       {
         KahnCell& u = cells[cell.Neighbor[k]];
-        if (--u.InDegree == 0 && !u.Done)
+        if (--u.InDegree == 0 && !(u.Flags & Done))
         {
           ready.Push(u.Rank);
           // u is emitted soon (it is just behind t): fetch its neighbours.
@@ -321,12 +312,16 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
         }
       }
     }
-    for (int32_t e = this->ExtraNextStart[t]; e < this->ExtraNextStart[t + 1]; ++e)
+    if (cell.Flags & HasNext)
     {
-      KahnCell& u = cells[this->ExtraNext[e]];
-      if (--u.InDegree == 0 && !u.Done)
+      const auto range = extraOf(this->ExtraByFirst, t);
+      for (auto e = range.first; e != range.second; ++e)
       {
-        ready.Push(u.Rank);
+        KahnCell& u = cells[e->second];
+        if (--u.InDegree == 0 && !(u.Flags & Done))
+        {
+          ready.Push(u.Rank);
+        }
       }
     }
   }
@@ -334,7 +329,7 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
 
 size_t vtkTopologicalVisibilitySort::MemoryBytes() const
 {
-  size_t bytes = this->Superclass::MemoryBytes() + tetflow::VectorBytes(this->KahnCells, this->Side, this->Keys, this->ByKey, this->Visit, this->ExtraNextStart, this->ExtraNext, this->ExtraPrevStart, this->ExtraPrev);
+  size_t bytes = this->Superclass::MemoryBytes() + tetflow::VectorBytes(this->KahnCells, this->Side, this->Keys, this->ByKey, this->Visit, this->ExtraByFirst, this->ExtraBySecond);
   for (const auto& level : this->ReadyBits)
   {
     bytes += tetflow::VectorBytes(level);

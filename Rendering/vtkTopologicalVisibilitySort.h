@@ -61,7 +61,13 @@ private:
     int32_t InDegree;
     int32_t Rank;     // position in ByKey
     uint8_t Behind;   // bit k: neighbour k is behind; bit 4 + k: it is in front
-    uint8_t Done;
+    uint8_t Flags;    // Done, HasNext, HasPrev
+  };
+  enum : uint8_t
+  {
+    Done = 1,
+    HasNext = 2,  // a ray constraint has this cell first
+    HasPrev = 4   // or second
   };
   std::vector<KahnCell> KahnCells;
   std::vector<int8_t> Side;  // per face: +1 the eye on its outer side, -1 on the inner
@@ -69,8 +75,9 @@ private:
   std::vector<int32_t> ByKey;
   std::vector<int32_t> Visit;
   std::vector<std::vector<uint64_t>> ReadyBits;  // Kahn's ready cells: a bitmap over ranks, by level
-  // Ray constraints as adjacency lists (CSR): successors and predecessors.
-  std::vector<int32_t> ExtraNextStart, ExtraNext, ExtraPrevStart, ExtraPrev;
+  // The ray constraints by their first and by their second cell (few: no
+  // per-cell offsets, a binary search for the cells flagged).
+  std::vector<std::pair<int32_t, int32_t>> ExtraByFirst, ExtraBySecond;
 
   vtkTopologicalVisibilitySort(const vtkTopologicalVisibilitySort&) = delete;
   void operator=(const vtkTopologicalVisibilitySort&) = delete;
