@@ -164,17 +164,26 @@ TETFLOW_AVX2 inline void PieceWeights8(__m256 da, __m256 db, __m256 used, __m256
   }
 }
 
-// Eight fragments, each within one linear piece (the common case).  Returns
-// the lanes that are not (several pieces, a doubtful lookup, or deeper than
-// 2): those are left to the double walk.
-TETFLOW_AVX2 int IntegrateSinglePiece8(const FloatTables& tf, __m256 sf, __m256 sb, __m256 length, __m256 out[4])
+// Eight fragments' transfer-function interval, if both ends lie in one
+// (the common case): the interval's index and start, and the lanes where
+// it holds (the others are left to the walk).
+TETFLOW_AVX2 inline int SinglePieceLookup8(const FloatTables& tf, __m256 sf, __m256 sb, __m256i& index, __m256& start)
 {
-  __m256 settled, start, next;
-  const __m256i index = Interval8(tf, sf, settled, start, next);
+  __m256 settled, next;
+  index = Interval8(tf, sf, settled, start, next);
   // The back in the front's interval too.
   const __m256 belowAll = _mm256_castsi256_ps(_mm256_cmpeq_epi32(index, _mm256_setzero_si256()));
   const __m256 simple = _mm256_and_ps(_mm256_and_ps(settled, _mm256_cmp_ps(sb, next, _CMP_LT_OQ)),
     _mm256_or_ps(belowAll, _mm256_cmp_ps(sb, start, _CMP_GE_OQ)));
+  return _mm256_movemask_ps(simple);
+}
+
+// The integral of eight fragments within their intervals (found by
+// SinglePieceLookup8; `simple` its lanes).  Returns the lanes it could not
+// do (not simple, or deeper than 2): those are left to the walk.
+TETFLOW_AVX2 int SinglePieceIntegral8(const FloatTables& tf, __m256 sf, __m256 sb, __m256 length, __m256i index,
+  __m256 start, int simple, __m256 out[4])
+{
   const __m256 w = _mm256_sub_ps(sf, start);
   const __m256 ds = _mm256_sub_ps(sb, sf);
   __m256 front[4], back[4];
@@ -186,16 +195,19 @@ TETFLOW_AVX2 int IntegrateSinglePiece8(const FloatTables& tf, __m256 sf, __m256 
   }
   const __m256 da = _mm256_mul_ps(front[3], length), db = _mm256_mul_ps(back[3], length);
   const __m256 moderate = _mm256_and_ps(_mm256_cmp_ps(da, cf(2.0f), _CMP_LE_OQ), _mm256_cmp_ps(db, cf(2.0f), _CMP_LE_OQ));
-  const __m256 ok = _mm256_and_ps(simple, moderate);
+  const int ok = simple & _mm256_movemask_ps(moderate);
+  const __m256i bits = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+  const __m256 okLanes = _mm256_castsi256_ps(
+    _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(ok), bits), bits));
   __m256 wf, alpha;
-  PieceWeights8(da, db, ok, wf, alpha);
+  PieceWeights8(da, db, okLanes, wf, alpha);
   const __m256 wb = _mm256_sub_ps(alpha, wf);
   for (int c = 0; c < 3; ++c)
   {
     out[c] = _mm256_fmadd_ps(front[c], wf, _mm256_mul_ps(back[c], wb));
   }
   out[3] = alpha;
-  return 0xFF & ~_mm256_movemask_ps(ok);
+  return 0xFF & ~ok;
 }
 
 // The fragments of eight lanes walked piece by piece (one linear piece of
@@ -300,11 +312,26 @@ TETFLOW_AVX2 void IntegrateAVX2(const TransferFunction& tf, FragmentBatch& b)
   const int n8 = b.Count & ~7;
   int left[FragmentBatch::Capacity];
   int nleft = 0;
+  // First every group's lookup (short iterations whose dependent gathers
+  // the processor overlaps), then the integrals.
+  alignas(32) int32_t index[FragmentBatch::Capacity];
+  alignas(32) float start[FragmentBatch::Capacity];
+  uint8_t simple[FragmentBatch::Capacity / 8];
+  for (int k = 0; k < n8; k += 8)
+  {
+    __m256i i8;
+    __m256 s8;
+    simple[k / 8] = static_cast<uint8_t>(
+      SinglePieceLookup8(tables, _mm256_loadu_ps(b.Front + k), _mm256_loadu_ps(b.Back + k), i8, s8));
+    _mm256_store_si256(reinterpret_cast<__m256i*>(index + k), i8);
+    _mm256_store_ps(start + k, s8);
+  }
   for (int k = 0; k < n8; k += 8)
   {
     __m256 out[4];
-    const int rest = IntegrateSinglePiece8(
-      tables, _mm256_loadu_ps(b.Front + k), _mm256_loadu_ps(b.Back + k), _mm256_loadu_ps(b.Length + k), out);
+    const int rest = SinglePieceIntegral8(tables, _mm256_loadu_ps(b.Front + k), _mm256_loadu_ps(b.Back + k),
+      _mm256_loadu_ps(b.Length + k), _mm256_load_si256(reinterpret_cast<const __m256i*>(index + k)),
+      _mm256_load_ps(start + k), simple[k / 8], out);
     for (int c = 0; c < 4; ++c)
     {
       _mm256_storeu_ps(b.Color[c] + k, out[c]);
