@@ -25,8 +25,11 @@ struct RadixSortScratch
   std::vector<size_t> Count;
 };
 
-/** order <- indices 0..n-1 sorted by ascending keys[i] (NaN last). */
-inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>& order, RadixSortScratch& scratch)
+/** order <- indices 0..n-1 sorted by ascending keys[i] (NaN last).  With
+ *  coarse, by the keys' top 22 bits only (two passes; keys within about
+ *  1e-4 of each other keep their index order). */
+inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>& order, RadixSortScratch& scratch,
+  bool coarse = false)
 {
   constexpr int buckets = 2048;
   const size_t n = keys.size();
@@ -52,10 +55,11 @@ inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>&
     }
   });
   size_t* count = scratch.Count.data();
-  for (int pass = 0; pass < 3; ++pass)
+  for (int pass = coarse ? 1 : 0; pass < 3; ++pass)
   {
-    const int shift = 11 * pass;
-    const uint32_t mask = pass == 2 ? 0x3FFu : 0x7FFu;
+    // Bits 0-10, 11-21, 22-31; coarse: 10-20, 21-31.
+    const int shift = coarse ? 11 * pass - 1 : 11 * pass;
+    const uint32_t mask = (pass == 2 && !coarse) ? 0x3FFu : 0x7FFu;
     vtkSMPTools::For(0, static_cast<vtkIdType>(chunks), 1, [&](vtkIdType cb, vtkIdType ce) {
       for (vtkIdType c = cb; c < ce; ++c)
       {

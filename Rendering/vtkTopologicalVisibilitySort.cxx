@@ -189,7 +189,8 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
   // word lookups, as a binary heap would give it but without its O(log n)
   // cache misses.
   vtkCircumsphereVisibilitySort::ComputeKeys(mesh, view, this->Keys);
-  tetflow::RadixSortByKey(this->Keys, this->ByKey, *this->RadixScratch);
+  // (Ranks only break the relations' ties: the keys' top 22 bits do.)
+  tetflow::RadixSortByKey(this->Keys, this->ByKey, *this->RadixScratch, true);
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end; ++i)
     {
