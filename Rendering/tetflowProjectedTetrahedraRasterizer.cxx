@@ -372,7 +372,12 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
   // by (pixel, t), a face left followed by a face entered is a gap in the
   // mesh along that ray: the cell left must come before the cell entered.
   const RayFrame& rf = *static_cast<const RayFrame*>(frame);
-  using Hit = BoundaryHit;
+  struct Hit
+  {
+    int32_t Pixel;
+    float T;
+    int32_t Tet;  // >= 0 entering, -(tet + 1) leaving
+  };
   const std::vector<int32_t>& boundary = mesh.BoundaryFaces();
   vtkSMPThreadLocal<std::vector<Hit>> local;
   vtkSMPTools::For(0, static_cast<vtkIdType>(boundary.size()), [&](vtkIdType begin, vtkIdType end) {
@@ -461,8 +466,9 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
     start[i] += start[i - 1];
   }
   start[npix] = static_cast<int32_t>(total);
-  this->Hits.resize(total);
-  Hit* const base = this->Hits.data();  // null when nothing was hit: never indexed then
+  // (A frame's own: kept, the list would add ~15 bytes a tetrahedron.)
+  std::vector<Hit> sorted(total);
+  Hit* const base = sorted.data();  // null when nothing was hit: never indexed then
   vtkSMPTools::For(0, static_cast<vtkIdType>(lists.size()), 1, [&](vtkIdType lb, vtkIdType le) {
     for (vtkIdType l = lb; l < le; ++l)
     {
@@ -524,7 +530,7 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
 
 size_t ProjectedTetrahedraRasterizer::MemoryBytes() const
 {
-  return VectorBytes(this->Constraints, this->HitStart, this->Hits, this->Screen, this->NearClip, this->FarClip,
+  return VectorBytes(this->Constraints, this->HitStart, this->Screen, this->NearClip, this->FarClip,
     this->Order, this->PixelBox, this->Clipped, this->TileStart, this->TileItems, this->ChunkCount,
     this->RayLength, this->MinT, this->MaxT);
 }

@@ -80,13 +80,6 @@ private:
   void FindRayConstraints(const PreparedMesh& mesh, const void* frame, int width, int height);
   std::vector<std::pair<int32_t, int32_t>> Constraints;
   std::vector<int32_t> HitStart;  // per pixel, its first boundary hit
-  struct BoundaryHit
-  {
-    int32_t Pixel;
-    float T;
-    int32_t Tet;  // >= 0 entering, -(tet + 1) leaving
-  };
-  std::vector<BoundaryHit> Hits;  // by pixel
 
   // Per-frame buffers, kept between frames to avoid allocation.
   std::vector<double> Screen;   // x, y per point (pixel units, centre of pixel i at x = i)
