@@ -15,7 +15,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <thread>
 
 namespace tetflow
 {
@@ -724,8 +723,8 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
   }
 
   // Each tetrahedron's pixel box (and whether it crosses the near plane):
-  // independent of the order, so computed on a thread of its own while the
-  // sort runs, whose relaxation of in-degrees is serial.
+  // independent of the order, so computed during the sort's serial phase
+  // if it has one (the topological sort's relaxation of in-degrees).
   const vtkIdType nt = mesh.NumberOfTets;
   this->PixelBox.resize(4 * nt);
   this->Clipped.resize(nt);
@@ -820,14 +819,17 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
   // Step II: visibility sort.
   t0 = Now();
   const ViewPoint view = vtkTetFlowVisibilitySort::MakeViewPoint(camera, modelToWorld);
-  std::thread boxes([&] { pixelBoxes(0, nt); });
   if (sort->UsesRayConstraints())
   {
     this->FindRayConstraints(mesh, &rf, width, height);
     sort->SetRayConstraints(&this->Constraints);
   }
+  sort->SetConcurrentWork([&] { pixelBoxes(0, nt); });
   sort->ComputeOrder(mesh, view, this->Order);
-  boxes.join();
+  if (sort->ConcurrentWorkPending())
+  {
+    vtkSMPTools::For(0, nt, pixelBoxes);
+  }
   sort->SetRayConstraints(nullptr);
   stats.RayConstraints = static_cast<vtkIdType>(this->Constraints.size());
   stats.CycleBreaks = sort->GetNumberOfCycleBreaks();

@@ -18,6 +18,7 @@
 #include "vtkVisibilitySort.h"
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -72,6 +73,20 @@ public:
   }
   /** Whether ComputeOrder() honours SetRayConstraints(). */
   virtual bool UsesRayConstraints() const { return false; }
+  /**
+   * Work of the caller's that does not depend on the order, for the next
+   * ComputeOrder(): a sort with a serial phase runs it on a thread of its
+   * own during that phase, so that the other core is not idle.  Returns
+   * whether the work is still to do (the sort had no use for it): then the
+   * caller does it, in parallel.
+   */
+  void SetConcurrentWork(std::function<void()> work) { this->ConcurrentWork = std::move(work); }
+  bool ConcurrentWorkPending()
+  {
+    const bool pending = static_cast<bool>(this->ConcurrentWork);
+    this->ConcurrentWork = nullptr;
+    return pending;
+  }
   /** Bytes held by the sort's buffers (kept between frames). */
   virtual size_t MemoryBytes() const;
 #endif
@@ -86,6 +101,7 @@ protected:
 
   vtkIdType NumberOfCycleBreaks = 0;
   const std::vector<std::pair<int32_t, int32_t>>* RayConstraints = nullptr;
+  std::function<void()> ConcurrentWork;
   /** The radix sort's buffers, kept between frames. */
   std::unique_ptr<tetflow::RadixSortScratch> RadixScratch;
 

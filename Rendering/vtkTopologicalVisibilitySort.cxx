@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <climits>
 #include <functional>
+#include <thread>
 
 vtkStandardNewMacro(vtkTopologicalVisibilitySort);
 
@@ -208,6 +209,13 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
   }
   frontToBack.clear();
   frontToBack.reserve(n);
+  // The loop below is serial: the caller's concurrent work on the other core.
+  std::thread alongside;
+  if (this->ConcurrentWork)
+  {
+    alongside = std::thread(std::move(this->ConcurrentWork));
+    this->ConcurrentWork = nullptr;
+  }
   this->NumberOfCycleBreaks = 0;
   bool haveVisit = false;
   size_t cursor = 0;
@@ -325,6 +333,10 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
         }
       }
     }
+  }
+  if (alongside.joinable())
+  {
+    alongside.join();
   }
 }
 
