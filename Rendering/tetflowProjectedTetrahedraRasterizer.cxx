@@ -44,10 +44,15 @@ struct Affine
 };
 
 
+// The Shirley-Tuchman classes of the tetrahedra drawn (statistics).
+struct ClassTally
+{
+  vtkIdType ClassCounts[5] = { 0, 0, 0, 0, 0 };  // [0] clipped at the near plane
+  vtkIdType Triangles = 0;
+};
+
 struct ThreadStats
 {
-  vtkIdType ClassCounts[5] = { 0, 0, 0, 0, 0 };
-  vtkIdType Triangles = 0;
   vtkIdType Fragments = 0;
   FragmentBatch Batch;  // this thread's fragments not yet integrated
   ScanScratch Scratch;
@@ -320,25 +325,6 @@ struct TileWorker
             }
             st.Fragments += ScanConvert(scan, ctx.Target, st.Scratch, st.Batch);
           }
-          const int32_t* box = &ctx.PixelBox[4 * it.Tet];
-          if (box[0] / ctx.TileSize != tx || box[1] / ctx.TileSize != ty)
-          {
-            continue;  // counted in the tile of its first pixel
-          }
-          if (clipped)
-          {
-            ++st.ClassCounts[0];
-            continue;
-          }
-          Vec2 q[4];
-          for (int k = 0; k < 4; ++k)
-          {
-            q[k] = { ctx.Screen[2 * v[k]], ctx.Screen[2 * v[k] + 1] };
-          }
-          static const int trianglesOfClass[5] = { 0, 3, 4, 2, 1 };
-          const int cls = ProjectionClass(q);
-          ++st.ClassCounts[cls];
-          st.Triangles += trianglesOfClass[cls];
         }
       }
     }
@@ -728,7 +714,8 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
   const vtkIdType nt = mesh.NumberOfTets;
   this->PixelBox.resize(4 * nt);
   this->Clipped.resize(nt);
-  auto pixelBoxes = [&](vtkIdType b, vtkIdType e) {
+  // The classes are tallied here too (also independent of the order).
+  auto pixelBoxes = [&](vtkIdType b, vtkIdType e, ClassTally& tally) {
     for (vtkIdType t = b; t < e; ++t)
     {
       const int32_t* v = &mesh.Tets[4 * t];
@@ -814,6 +801,20 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
       box[1] = static_cast<int32_t>(std::max(0.0, y0));
       box[2] = static_cast<int32_t>(std::min<double>(width - 1, x1));
       box[3] = static_cast<int32_t>(std::min<double>(height - 1, y1));
+      if (behindNear > 0)
+      {
+        ++tally.ClassCounts[0];
+        continue;
+      }
+      Vec2 q[4];
+      for (int k = 0; k < 4; ++k)
+      {
+        q[k] = { this->Screen[2 * v[k]], this->Screen[2 * v[k] + 1] };
+      }
+      static const int trianglesOfClass[5] = { 0, 3, 4, 2, 1 };
+      const int cls = ProjectionClass(q);
+      ++tally.ClassCounts[cls];
+      tally.Triangles += trianglesOfClass[cls];
     }
   };
   // Step II: visibility sort.
@@ -824,12 +825,27 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
     this->FindRayConstraints(mesh, &rf, width, height);
     sort->SetRayConstraints(&this->Constraints);
   }
-  sort->SetConcurrentWork([&] { pixelBoxes(0, nt); });
+  ClassTally classes;
+  sort->SetConcurrentWork([&] { pixelBoxes(0, nt, classes); });
   sort->ComputeOrder(mesh, view, this->Order);
   if (sort->ConcurrentWorkPending())
   {
-    vtkSMPTools::For(0, nt, pixelBoxes);
+    vtkSMPThreadLocal<ClassTally> tallies;
+    vtkSMPTools::For(0, nt, [&](vtkIdType b, vtkIdType e) { pixelBoxes(b, e, tallies.Local()); });
+    for (const ClassTally& t : tallies)
+    {
+      for (int c = 0; c < 5; ++c)
+      {
+        classes.ClassCounts[c] += t.ClassCounts[c];
+      }
+      classes.Triangles += t.Triangles;
+    }
   }
+  for (int c = 0; c < 5; ++c)
+  {
+    stats.ClassCounts[c] = classes.ClassCounts[c];
+  }
+  stats.Triangles = classes.Triangles;
   sort->SetRayConstraints(nullptr);
   stats.RayConstraints = static_cast<vtkIdType>(this->Constraints.size());
   stats.CycleBreaks = sort->GetNumberOfCycleBreaks();
@@ -963,11 +979,6 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
   vtkSMPTools::For(0, ntiles, 1, worker);
   for (const ThreadStats& s : local)
   {
-    for (int c = 0; c < 5; ++c)
-    {
-      stats.ClassCounts[c] += s.ClassCounts[c];
-    }
-    stats.Triangles += s.Triangles;
     stats.Fragments += s.Fragments;
   }
   stats.RasterSeconds = Now() - t0;
