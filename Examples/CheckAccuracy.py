@@ -6,7 +6,9 @@ transfer functions (3-7 shared colour/opacity nodes in RGB, random unit
 distance) on the shared datasets, each checked as the accuracy test does:
 against VTK's ray caster, with the brute-force reference deciding where they
 disagree.  The seed defaults to the clock, so each run is new; it is
-printed so that a failure can be replayed.
+printed so that a failure can be replayed.  Pixels whose ray runs through
+a part of the mesh that overlaps itself (folded cells: no order of whole
+cells is right there) are counted and reported, not compared.
 
     xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" /usr/bin/python3 Examples/CheckAccuracy.py [--seed N] [--cases N]
 """
@@ -54,15 +56,24 @@ for case in range(args.cases):
     ray = pixel_rays(shifted, W, H)
     adjudicated = ref.copy()
     worst = 0.0
+    folded = 0
     for (j, i) in np.argwhere(np.abs(ours - ref).max(axis=2) > 2):
         exact = brute.pixel(*ray(i, j), i=i, j=j)
-        worst = max(worst, float(np.abs(exact - rgba[j, i]).max()))
         adjudicated[j, i] = np.clip(np.floor(exact[:3] * 255.0), 0, 255)
+        error = float(np.abs(exact - rgba[j, i]).max())
+        if error > 1e-4 and brute.overlap(*ray(i, j), i=i, j=j) > 1e-6:
+            # The mesh overlaps itself along this ray (folded cells): the
+            # order of whole cells is undefined there, the brute force's
+            # (by entry) one convention; counted, not held against TetFlow.
+            folded += 1
+            continue
+        worst = max(worst, error)
     rmse, p999 = errors(ours, adjudicated)
     ok = rmse <= 0.002 and p999 <= 0.02 and worst <= 1e-4
     failures += not ok
     print("%-8s az %7.1f el %6.1f zoom %.2f %s nodes %d: vs ray caster RMSE %.5f p99.9 %.5f; "
-          "adjudicated RMSE %.5f p99.9 %.5f; max |TetFlow - brute| %.1e  %s" % (
+          "adjudicated RMSE %.5f p99.9 %.5f; max |TetFlow - brute| %.1e%s  %s" % (
               name, az, el, zoom, "parallel   " if parallel else "perspective", nodes, raw[0], raw[1], rmse, p999,
-              worst, "ok" if ok else "FAILED"))
+              worst, " (%d pixels where the mesh overlaps itself)" % folded if folded else "",
+              "ok" if ok else "FAILED"))
 sys.exit(1 if failures else 0)

@@ -188,7 +188,8 @@ TETFLOW_ALWAYS_INLINE void ForEachPlaneValue(Planes& p, Visit visit)
   visit(k, p.TRef);
 }
 
-bool SetupOne(const TileContext& ctx, const ItemSetup& item, double* planes)
+// Returns bit 0: valid; bit 1: to be scanned in double.
+int SetupOne(const TileContext& ctx, const ItemSetup& item, double* planes)
 {
   LaneInputs in;
   GatherInputs(ctx, &item, 1, in);
@@ -208,11 +209,12 @@ bool SetupOne(const TileContext& ctx, const ItemSetup& item, double* planes)
   const bool valid = ComputeScanPlanes<double>(
     *ctx.Frame, p, in.S0[0], g, in.X0[0], in.Y0[0], in.IC[0], in.JC[0], out);
   ForEachPlaneValue(out, [planes](int k, double x) { planes[k] = x; });
-  return valid;
+  return (valid ? 1 : 0) | (out.Exact ? 2 : 0);
 }
 
 #ifdef TETFLOW_AVX2_PATH
-// Four items at once; returns the mask of the valid lanes.
+// Four items at once; returns the mask of the valid lanes, and (<< 4) of
+// those to be scanned in double.
 TETFLOW_AVX2 int SetupFour(const TileContext& ctx, const ItemSetup* items, double* planes)
 {
   LaneInputs in;
@@ -233,7 +235,7 @@ TETFLOW_AVX2 int SetupFour(const TileContext& ctx, const ItemSetup* items, doubl
   const Lanes4 valid = ComputeScanPlanes<Lanes4>(*ctx.Frame, p, _mm256_loadu_pd(in.S0), g,
     _mm256_loadu_pd(in.X0), _mm256_loadu_pd(in.Y0), _mm256_loadu_pd(in.IC), _mm256_loadu_pd(in.JC), out);
   ForEachPlaneValue(out, [planes](int k, Lanes4 x) TETFLOW_AVX2 { _mm256_storeu_pd(planes + 4 * k, x.V); });
-  return _mm256_movemask_pd(valid.V);
+  return _mm256_movemask_pd(valid.V) | (_mm256_movemask_pd(out.Exact.V) << 4);
 }
 #endif
 
@@ -285,11 +287,13 @@ struct TileWorker
             std::min(y1, box[3]) };
         }
         alignas(32) double planes[4 * PlaneValues];
-        int valid = 0, stride = 4;
+        int valid = 0, exact = 0, stride = 4;
 #ifdef TETFLOW_AVX2_PATH
         if (vector)
         {
-          valid = SetupFour(ctx, items, planes);
+          const int bits = SetupFour(ctx, items, planes);
+          valid = bits & 15;
+          exact = bits >> 4;
         }
         else
 #endif
@@ -297,7 +301,9 @@ struct TileWorker
           stride = 1;
           for (int lane = 0; lane < lanes; ++lane)
           {
-            valid |= SetupOne(ctx, items[lane], planes + PlaneValues * lane) << lane;
+            const int bits = SetupOne(ctx, items[lane], planes + PlaneValues * lane);
+            valid |= (bits & 1) << lane;
+            exact |= (bits >> 1) << lane;
           }
         }
         for (int lane = 0; lane < lanes; ++lane)
@@ -316,6 +322,11 @@ struct TileWorker
             scan.X1 = it.X1;
             scan.Y1 = it.Y1;
             scan.HasSilhouette = !clipped;
+            scan.UseExact = (exact >> lane) & 1;
+            if (scan.UseExact)
+            {
+              ForEachPlaneValue(scan.Exact, [mine, stride](int k, double& x) { x = mine[k * stride]; });
+            }
             for (int k = 0; k < 4; ++k)
             {
               scan.Q[k][0] = ctx.Screen[2 * v[k]];
@@ -556,6 +567,17 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
   // Rays at pixel centres: NDC x = (2i + 1)/W - 1.
   RayFrame rf;
   rf.Parallel = camera->GetParallelProjection() != 0;
+  // A segment's end may be off by 1e-6 of the mesh's diagonal at most in
+  // float (by the bound of ComputeScanPlanes; tetrahedra that could be off
+  // more are scanned in double): with opacities of up to 30 a diagonal
+  // (unit distances down to 1/30 of it) that is 3e-5 of a pixel's opacity.
+  // (1e-7 sent 8-34 % of the tetrahedra to double; 1e-6 sends 1-6 %.)
+  {
+    const double* b = mesh.Bounds;
+    const double diagonal = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+      (b[5] - b[4]) * (b[5] - b[4]));
+    rf.ExactScale = diagonal > 0.0 ? std::ldexp(1.0, -22) / (1e-6 * diagonal) : 0.0;
+  }
   {
     auto ndcX = [&](double i) { return (2.0 * i + 1.0) / width - 1.0; };
     auto ndcY = [&](double j) { return (2.0 * j + 1.0) / height - 1.0; };

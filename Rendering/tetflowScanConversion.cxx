@@ -158,6 +158,58 @@ void ScanScalar(const ScanSetup& p, const ScanTarget& target, const ScanScratch&
   }
 }
 
+// ScanScalar in double, from the planes in double (setups whose faces
+// float cannot place to the renderer's accuracy).
+void ScanExact(const ScanSetup& p, const ScanTarget& target, const ScanScratch& scratch, int n,
+  FragmentBatch& batch, int64_t& count)
+{
+  const auto& e = p.Exact;
+  for (int k = 0; k < n; ++k)
+  {
+    const double di = scratch.DI[k], dj = scratch.DJ[k];
+    const int32_t pix = scratch.Pixel[k];
+    double lo = (target.MinT ? target.MinT[pix] : 0.0) - e.TRef;
+    double hi = (target.MaxT ? target.MaxT[pix] : 1.0) - e.TRef;
+    bool empty = false;
+    for (int m = 0; m < 4; ++m)
+    {
+      const double num = (e.Num[m][0] + e.Num[m][2] * dj) + e.Num[m][1] * di;
+      const double den = (e.Den[m][0] + e.Den[m][2] * dj) + e.Den[m][1] * di;
+      const double t = num / den;
+      if (den > 0.0)
+      {
+        hi = t < hi ? t : hi;
+      }
+      else if (den < 0.0)
+      {
+        lo = t > lo ? t : lo;
+      }
+      else
+      {
+        empty = empty || num < 0.0;
+      }
+    }
+    if (empty || !(hi > lo) || (batch.SawOpaque && target.RGBA[4 * static_cast<size_t>(pix) + 3] >= Opaque))
+    {
+      continue;
+    }
+    const double s = (e.S[0] + e.S[2] * dj) + e.S[1] * di;
+    const double ds = (e.T[0] + e.T[2] * dj) + e.T[1] * di;
+    const float front = static_cast<float>(s + lo * ds), back = static_cast<float>(s + hi * ds);
+    const float length = static_cast<float>((hi - lo) * target.RayLength[pix]);
+    if (!std::isfinite(front) || !std::isfinite(back) || !std::isfinite(length))
+    {
+      continue;  // overflowed view arithmetic (absurd coordinates): no fragment
+    }
+    if (batch.Count > FragmentBatch::Capacity - 8)
+    {
+      batch.Flush(*target.TF, target.RGBA);
+    }
+    batch.Add(pix, front, back, length);
+    ++count;
+  }
+}
+
 #ifdef TETFLOW_AVX2_PATH
 // Lane permutations that move the lanes set in a mask to the front.
 struct CompressTable
@@ -360,11 +412,24 @@ int64_t ScanConvert(
 #ifdef TETFLOW_AVX2_PATH
   if (UsesAVX2())
   {
+    if (setup.UseExact)
+    {
+      ScanExact(setup, target, scratch, CandidatePixelsAVX2(setup, target.Width, scratch), batch, count);
+      return count;
+    }
     ScanAVX2(setup, target, scratch, batch, count);
     return count;
   }
 #endif
-  ScanScalar(setup, target, scratch, CandidatePixels(setup, target.Width, scratch), batch, count);
+  const int n = CandidatePixels(setup, target.Width, scratch);
+  if (setup.UseExact)
+  {
+    ScanExact(setup, target, scratch, n, batch, count);
+  }
+  else
+  {
+    ScanScalar(setup, target, scratch, n, batch, count);
+  }
   return count;
 }
 }

@@ -25,7 +25,9 @@
 // even far from the camera.  The AVX2 kernel does eight pixels of the list
 // at once and writes the fragments it finds packed into the batch; the scalar
 // kernel does the same operations in the same order (no fused
-// multiply-adds, exact division), so both find the same fragments.
+// multiply-adds, exact division), so both find the same fragments.  The
+// few tetrahedra whose faces float cannot place well enough (nearly
+// edge-on to the rays) go through a double kernel instead, in both.
 
 #ifndef tetflowScanConversion_h
 #define tetflowScanConversion_h
@@ -53,6 +55,14 @@ struct ScanSetup
    *  plane) every pixel of the rectangle is tested. */
   double Q[4][2];
   bool HasSilhouette;
+  /** The same planes in double, for a tetrahedron that float cannot scan
+   *  to the renderer's accuracy (a face nearly edge-on to the rays; see
+   *  ComputeScanPlanes): used where UseExact. */
+  struct
+  {
+    double Num[4][3], Den[4][3], S[3], T[3], TRef;
+  } Exact;
+  bool UseExact = false;
 };
 
 /** Per-thread room for one rectangle's candidate pixels. */

@@ -27,6 +27,9 @@ struct RayFrame
   double O[3][3];  // [axis][C, X, Y]
   double D[3][3];
   bool Parallel;
+  /** Float error's reach (see ComputeScanPlanes): 2^-22 over the largest
+   *  error in a segment's end tolerated, in model units. */
+  double ExactScale;
 };
 
 // The lane operations of the double type.
@@ -50,6 +53,19 @@ inline double Abs(double x)
 inline double Max(double a, double b)
 {
   return a < b ? b : a;
+}
+/** std::min(a, b): b where b < a, else a. */
+inline double Min(double a, double b)
+{
+  return b < a ? b : a;
+}
+inline bool Or(bool a, bool b)
+{
+  return a || b;
+}
+inline double Sqrt(double x)
+{
+  return std::sqrt(x);
 }
 inline bool IsFinite(double x)
 {
@@ -131,6 +147,18 @@ TETFLOW_AVX2 inline Lanes4 Max(Lanes4 a, Lanes4 b)
 {
   return _mm256_blendv_pd(a.V, b.V, _mm256_cmp_pd(a.V, b.V, _CMP_LT_OQ));
 }
+TETFLOW_AVX2 inline Lanes4 Min(Lanes4 a, Lanes4 b)
+{
+  return _mm256_blendv_pd(a.V, b.V, _mm256_cmp_pd(b.V, a.V, _CMP_LT_OQ));
+}
+TETFLOW_AVX2 inline Lanes4 Or(Lanes4 a, Lanes4 b)
+{
+  return _mm256_or_pd(a.V, b.V);
+}
+TETFLOW_AVX2 inline Lanes4 Sqrt(Lanes4 x)
+{
+  return _mm256_sqrt_pd(x.V);
+}
 TETFLOW_AVX2 inline Lanes4 IsFinite(Lanes4 x)
 {
   return _mm256_cmp_pd(Abs(x).V, _mm256_set1_pd(std::numeric_limits<double>::infinity()), _CMP_LT_OQ);
@@ -184,6 +212,8 @@ struct ScanPlanes
   R Num[4][3], Den[4][3];  // per face, {C, X, Y} at pixel (x0 + di, y0 + dj)
   R S[3], T[3];
   R TRef;
+  /** Where float is not enough for the faces' crossings (a mask). */
+  decltype(Greater(R(0.0), R(0.0))) Exact;
 };
 
 /** p: the vertices; s0 and g: the scalar at p[0] and its gradient;
@@ -207,6 +237,18 @@ TETFLOW_ALWAYS_INLINE auto ComputeScanPlanes(const RayFrame& rf, const R p[4][3]
   }
   const R tref = od / dd;
   auto valid = IsFinite(tref);
+  // The scan evaluates each face's t = num / den in float: num's terms
+  // round to ~2^-24 of their sizes, so t is off by up to ~2^-22 M / |den|
+  // (M: num's terms summed over the rectangle), M / |den| times the ray's
+  // length in model units.  For most faces that is far below a pixel's
+  // worth of anything; a face nearly edge-on to the rays (den near 0 in the
+  // rectangle, or changing sign there) can shift a segment's end by a
+  // visible part of it (seen as 2e-4 of opacity in held-out views).  Such
+  // tetrahedra are scanned in double: Exact where any face's error could
+  // exceed the frame's tolerance.
+  const R w = (ic - x0) * R(2.0), h = (jc - y0) * R(2.0);
+  const R reach = Sqrt(dd) * R(rf.ExactScale);
+  auto exact = Greater(R(0.0), R(1.0));
   const R tr = RoundToFloat(tref);  // what the kernel subtracts from MinT and MaxT
   out.TRef = tr;
   for (int m = 0; m < 4; ++m)
@@ -222,6 +264,11 @@ TETFLOW_ALWAYS_INLINE auto ComputeScanPlanes(const RayFrame& rf, const R p[4][3]
       largest = Max(largest, Abs(c));
     }
     valid = And(valid, And(Greater(largest, R(0.0)), IsFinite(largest)));
+    const R d10 = f[3] + f[4] * w, d01 = f[3] + f[5] * h, d11 = d10 + f[5] * h;
+    const R dlo = Min(Min(f[3], d10), Min(d01, d11)), dhi = Max(Max(f[3], d10), Max(d01, d11));
+    const R dmin = Select(Greater(dlo, R(0.0)), dlo, Select(Greater(R(0.0), dhi), -dhi, R(0.0)));
+    const R terms = (Abs(f[0]) + Abs(f[1]) * w) + Abs(f[2]) * h;
+    exact = Or(exact, Greater(terms * reach, dmin));
     const R scale = PowerOfTwoScale(Select(valid, largest, R(1.0)));
     for (int c = 0; c < 3; ++c)
     {
@@ -245,6 +292,7 @@ TETFLOW_ALWAYS_INLINE auto ComputeScanPlanes(const RayFrame& rf, const R p[4][3]
     out.S[c] = s[c];
     out.T[c] = s[c + 3];
   }
+  out.Exact = exact;
   return valid;
 }
 }

@@ -243,7 +243,23 @@ class BruteForceReference:
             cand = np.arange(len(self.C))
         return self._pixel(origin, direction, cand, steps)
 
-    def _pixel(self, origin, direction, cand, steps):
+    def overlap(self, origin, direction, i, j):
+        """How much of the ray (in its t) lies in more than one tetrahedron:
+        where a mesh overlaps itself (folded cells), no order of whole cells
+        is right along the ray and this reference's order (by entry) is one
+        convention among others."""
+        x0, x1, y0, y1 = self.box
+        cand = np.where((x0 <= i) & (i <= x1) & (y0 <= j) & (j <= y1))[0]
+        lo, hi, hit, _, _ = self._chords(origin, direction, cand)
+        if len(hit) < 2:
+            return 0.0
+        a, b = lo[hit], hi[hit]
+        order = np.argsort(a)
+        a, b = a[order], b[order]
+        reach = np.maximum.accumulate(b)
+        return float(np.clip(reach[:-1] - a[1:], 0, None).max())
+
+    def _chords(self, origin, direction, cand):
         l0 = np.einsum("nij,nj->ni", self.Ti[cand], origin - self.V0[cand])
         l1 = np.einsum("nij,j->ni", self.Ti[cand], direction)
         w0 = np.column_stack([1 - l0.sum(1), l0])
@@ -256,7 +272,10 @@ class BruteForceReference:
                 lo = np.where(w1[:, k] > 0, np.maximum(lo, t), lo)
                 hi = np.where(w1[:, k] < 0, np.minimum(hi, t), hi)
                 lo = np.where((w1[:, k] == 0) & (w0[:, k] < 0), np.inf, lo)
-        hit = np.where(hi > lo)[0]
+        return lo, hi, np.where(hi > lo)[0], w0, w1
+
+    def _pixel(self, origin, direction, cand, steps):
+        lo, hi, hit, w0, w1 = self._chords(origin, direction, cand)
         if len(hit) == 0:
             return np.zeros(4)
         hit = hit[np.argsort(lo[hit])]
