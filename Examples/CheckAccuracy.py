@@ -20,8 +20,8 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Testing", "Python"))
-from tetflow_testing import (BruteForceReference, dataset, diagonal, errors, pixel_rays, property_for,  # noqa: E402
-                             quantize_like_vtk, ray_caster_camera, raycast_reference, tetflow_image,
+from tetflow_testing import (BruteForceReference, dataset, diagonal, draw_accuracy_case, errors,  # noqa: E402
+                             pixel_rays, property_for, quantize_like_vtk, ray_caster_camera, raycast_reference, tetflow_image,
                              tetrahedralize, view_camera)
 
 parser = argparse.ArgumentParser()
@@ -35,16 +35,13 @@ W = H = 512
 failures = 0
 meshes = {}
 for case in range(args.cases):
-    name = rng.choice(args.datasets.split(","))
+    c = draw_accuracy_case(rng, args.datasets)
+    name, nodes, az, el, zoom, parallel = c["name"], c["nodes"], c["az"], c["el"], c["zoom"], c["parallel"]
     if name not in meshes:
         meshes[name] = tetrahedralize(*dataset(name))
     tets = meshes[name]
     lo, hi = tets.GetPointData().GetScalars().GetRange()
-    nodes = int(rng.integers(3, 8))
-    prop = property_for((lo, hi), diagonal(tets) / float(rng.uniform(3, 30)),
-                        opacities=list(rng.uniform(0, 1, nodes)), colors=[tuple(c) for c in rng.uniform(0, 1, (nodes, 3))])
-    az, el, zoom = float(rng.uniform(-180, 180)), float(rng.uniform(-80, 80)), float(rng.uniform(0.8, 2.0))
-    parallel = bool(rng.random() < 0.3)
+    prop = property_for((lo, hi), diagonal(tets) / c["unit_div"], opacities=c["opacities"], colors=c["colors"])
     cam = view_camera(tets, az, el, zoom, parallel)
     ref = raycast_reference(tets, prop, cam, W, H).astype(float)
     shifted = ray_caster_camera(cam, W, H)

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "tetflowSIMD.h"
 
@@ -109,92 +110,45 @@ int CandidatePixels(const ScanSetup& p, int width, ScanScratch& scratch)
   return n;
 }
 
-void ScanScalar(const ScanSetup& p, const ScanTarget& target, const ScanScratch& scratch, int n,
+// The scalar kernel, over planes in float (the setup's: the same
+// operations as the AVX2 kernel's, so the same fragments) or in double
+// (ScanSetup::Exact, for the tetrahedra float cannot place).
+template <typename Planes>
+void ScanScalar(const Planes& p, const ScanTarget& target, const ScanScratch& scratch, int n,
   FragmentBatch& batch, int64_t& count)
 {
+  using Real = typename std::remove_cv<typename std::remove_reference<decltype(p.TRef)>::type>::type;
   for (int k = 0; k < n; ++k)
   {
-    const float di = scratch.DI[k], dj = scratch.DJ[k];
+    const Real di = scratch.DI[k], dj = scratch.DJ[k];
     const int32_t pix = scratch.Pixel[k];
-    float lo = (target.MinT ? target.MinT[pix] : 0.0f) - p.TRef;
-    float hi = (target.MaxT ? target.MaxT[pix] : 1.0f) - p.TRef;
+    Real lo = (target.MinT ? Real(target.MinT[pix]) : Real(0)) - p.TRef;
+    Real hi = (target.MaxT ? Real(target.MaxT[pix]) : Real(1)) - p.TRef;
     bool empty = false;
     for (int m = 0; m < 4; ++m)
     {
-      const float num = (p.Num[m][0] + p.Num[m][2] * dj) + p.Num[m][1] * di;
-      const float den = (p.Den[m][0] + p.Den[m][2] * dj) + p.Den[m][1] * di;
-      const float t = num / den;
-      if (den > 0.0f)
+      const Real num = (p.Num[m][0] + p.Num[m][2] * dj) + p.Num[m][1] * di;
+      const Real den = (p.Den[m][0] + p.Den[m][2] * dj) + p.Den[m][1] * di;
+      const Real t = num / den;
+      if (den > Real(0))
       {
         hi = t < hi ? t : hi;
       }
-      else if (den < 0.0f)
+      else if (den < Real(0))
       {
         lo = t > lo ? t : lo;
       }
       else
       {
-        empty = empty || num < 0.0f;
+        empty = empty || num < Real(0);
       }
     }
     if (empty || !(hi > lo) || (batch.SawOpaque && target.RGBA[4 * static_cast<size_t>(pix) + 3] >= Opaque))
     {
       continue;
     }
-    const float s = (p.S[0] + p.S[2] * dj) + p.S[1] * di;
-    const float ds = (p.T[0] + p.T[2] * dj) + p.T[1] * di;
-    const float front = s + lo * ds, back = s + hi * ds;
-    const float length = (hi - lo) * target.RayLength[pix];
-    if (!std::isfinite(front) || !std::isfinite(back) || !std::isfinite(length))
-    {
-      continue;  // overflowed view arithmetic (absurd coordinates): no fragment
-    }
-    if (batch.Count > FragmentBatch::Capacity - 8)
-    {
-      batch.Flush(*target.TF, target.RGBA);
-    }
-    batch.Add(pix, front, back, length);
-    ++count;
-  }
-}
-
-// ScanScalar in double, from the planes in double (setups whose faces
-// float cannot place to the renderer's accuracy).
-void ScanExact(const ScanSetup& p, const ScanTarget& target, const ScanScratch& scratch, int n,
-  FragmentBatch& batch, int64_t& count)
-{
-  const auto& e = p.Exact;
-  for (int k = 0; k < n; ++k)
-  {
-    const double di = scratch.DI[k], dj = scratch.DJ[k];
-    const int32_t pix = scratch.Pixel[k];
-    double lo = (target.MinT ? target.MinT[pix] : 0.0) - e.TRef;
-    double hi = (target.MaxT ? target.MaxT[pix] : 1.0) - e.TRef;
-    bool empty = false;
-    for (int m = 0; m < 4; ++m)
-    {
-      const double num = (e.Num[m][0] + e.Num[m][2] * dj) + e.Num[m][1] * di;
-      const double den = (e.Den[m][0] + e.Den[m][2] * dj) + e.Den[m][1] * di;
-      const double t = num / den;
-      if (den > 0.0)
-      {
-        hi = t < hi ? t : hi;
-      }
-      else if (den < 0.0)
-      {
-        lo = t > lo ? t : lo;
-      }
-      else
-      {
-        empty = empty || num < 0.0;
-      }
-    }
-    if (empty || !(hi > lo) || (batch.SawOpaque && target.RGBA[4 * static_cast<size_t>(pix) + 3] >= Opaque))
-    {
-      continue;
-    }
-    const double s = (e.S[0] + e.S[2] * dj) + e.S[1] * di;
-    const double ds = (e.T[0] + e.T[2] * dj) + e.T[1] * di;
+    const Real s = (p.S[0] + p.S[2] * dj) + p.S[1] * di;
+    const Real ds = (p.T[0] + p.T[2] * dj) + p.T[1] * di;
     const float front = static_cast<float>(s + lo * ds), back = static_cast<float>(s + hi * ds);
     const float length = static_cast<float>((hi - lo) * target.RayLength[pix]);
     if (!std::isfinite(front) || !std::isfinite(back) || !std::isfinite(length))
@@ -414,7 +368,7 @@ int64_t ScanConvert(
   {
     if (setup.UseExact)
     {
-      ScanExact(setup, target, scratch, CandidatePixelsAVX2(setup, target.Width, scratch), batch, count);
+      ScanScalar(setup.Exact, target, scratch, CandidatePixelsAVX2(setup, target.Width, scratch), batch, count);
       return count;
     }
     ScanAVX2(setup, target, scratch, batch, count);
@@ -424,7 +378,7 @@ int64_t ScanConvert(
   const int n = CandidatePixels(setup, target.Width, scratch);
   if (setup.UseExact)
   {
-    ScanExact(setup, target, scratch, n, batch, count);
+    ScanScalar(setup.Exact, target, scratch, n, batch, count);
   }
   else
   {

@@ -1,4 +1,4 @@
-"""A view of SPX (found by Examples/CheckAccuracy.py, seed 1216, case 5)
+"""A view of SPX (found by Examples/CheckAccuracy.py, seed 1216, its sixth case)
 where a ray enters a tetrahedron through a face nearly edge-on to it: in
 float the face's crossing was 0.2 % off along the segment (2e-4 of the
 pixel's opacity).  The set-up must send that tetrahedron to the double
@@ -12,23 +12,12 @@ import sys
 
 import numpy as np
 
-from tetflow_testing import (BruteForceReference, check, dataset, diagonal, pixel_rays, property_for,
-                             quantize_like_vtk, ray_caster_camera, raycast_reference, tetflow_image,
-                             tetrahedralize, view_camera)
+from tetflow_testing import (BruteForceReference, check, pixel_rays, quantize_like_vtk, ray_caster_camera,
+                             raycast_reference, replay_accuracy_case, tetflow_image, view_camera)
 
-rng = np.random.default_rng(1216)
-for case in range(6):  # replay the draws of CheckAccuracy.py up to its case 5
-    name = rng.choice("spx,bluntfin,comb,post,ironprot".split(","))
-    nodes = int(rng.integers(3, 8))
-    unit_div = float(rng.uniform(3, 30))
-    opacities = list(rng.uniform(0, 1, nodes))
-    colors = [tuple(c) for c in rng.uniform(0, 1, (nodes, 3))]
-    az, el, zoom = float(rng.uniform(-180, 180)), float(rng.uniform(-80, 80)), float(rng.uniform(0.8, 2.0))
-    parallel = bool(rng.random() < 0.3)
-check(name == "spx", "the replayed case is SPX")
-tets = tetrahedralize(*dataset("spx"))
-lo, hi = tets.GetPointData().GetScalars().GetRange()
-prop = property_for((lo, hi), diagonal(tets) / unit_div, opacities=opacities, colors=colors)
+case, tets, prop = replay_accuracy_case(1216, 5)
+check(case["name"] == "spx", "the replayed case is SPX")
+az, el, zoom, parallel = case["az"], case["el"], case["zoom"], case["parallel"]
 W = H = 512
 view = view_camera(tets, az, el, zoom, parallel)
 cam = ray_caster_camera(view, W, H)

@@ -1,27 +1,16 @@
 """A view of the Combustion chamber (found by Examples/CheckAccuracy.py, seed
-1214, case 6) whose face-adjacency relation is cyclic: the topological sort
+1214, its sixth case) whose face-adjacency relation is cyclic: the topological sort
 must break the cycle inside it, so that every pixel still matches the
 brute-force reference."""
 
 import numpy as np
 
-from tetflow_testing import (BruteForceReference, check, dataset, diagonal, pixel_rays, property_for,
-                             quantize_like_vtk, ray_caster_camera, raycast_reference, tetflow_image,
-                             tetrahedralize, view_camera)
+from tetflow_testing import (BruteForceReference, check, pixel_rays, quantize_like_vtk, ray_caster_camera,
+                             raycast_reference, replay_accuracy_case, tetflow_image, view_camera)
 
-rng = np.random.default_rng(1214)
-for case in range(6):  # replay the draws of CheckAccuracy.py up to its case 6
-    name = rng.choice("spx,bluntfin,comb,post,ironprot".split(","))
-    nodes = int(rng.integers(3, 8))
-    unit_div = float(rng.uniform(3, 30))
-    opacities = list(rng.uniform(0, 1, nodes))
-    colors = [tuple(c) for c in rng.uniform(0, 1, (nodes, 3))]
-    az, el, zoom = float(rng.uniform(-180, 180)), float(rng.uniform(-80, 80)), float(rng.uniform(0.8, 2.0))
-    parallel = bool(rng.random() < 0.3)
-check(name == "comb", "the replayed case is the Combustion chamber")
-tets = tetrahedralize(*dataset("comb"))
-lo, hi = tets.GetPointData().GetScalars().GetRange()
-prop = property_for((lo, hi), diagonal(tets) / unit_div, opacities=opacities, colors=colors)
+case, tets, prop = replay_accuracy_case(1214, 5)
+check(case["name"] == "comb", "the replayed case is the Combustion chamber")
+az, el, zoom, parallel = case["az"], case["el"], case["zoom"], case["parallel"]
 W = H = 512
 cam = ray_caster_camera(view_camera(tets, az, el, zoom, parallel), W, H)
 rgba, f = tetflow_image(tets, prop, cam, W, H, sort=2)

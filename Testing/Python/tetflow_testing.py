@@ -188,6 +188,34 @@ def errors(a, b):
     return math.sqrt(float((d ** 2).mean())), float(np.percentile(np.abs(d), 99.9))
 
 
+def draw_accuracy_case(rng, datasets="spx,bluntfin,comb,post,ironprot"):
+    """One random case of Examples/CheckAccuracy.py (a view and a transfer
+    function), drawn from rng in its order, so that tests can replay a case
+    it found."""
+    name = str(rng.choice(datasets.split(",")))
+    nodes = int(rng.integers(3, 8))
+    unit_div = float(rng.uniform(3, 30))
+    opacities = list(rng.uniform(0, 1, nodes))
+    colors = [tuple(c) for c in rng.uniform(0, 1, (nodes, 3))]
+    az, el, zoom = float(rng.uniform(-180, 180)), float(rng.uniform(-80, 80)), float(rng.uniform(0.8, 2.0))
+    parallel = bool(rng.random() < 0.3)
+    return dict(name=name, nodes=nodes, unit_div=unit_div, opacities=opacities, colors=colors, az=az, el=el,
+                zoom=zoom, parallel=parallel)
+
+
+def replay_accuracy_case(seed, index):
+    """Case `index` (from 0) of Examples/CheckAccuracy.py --seed `seed`: (the case's
+    draws, its tetrahedra, its volume property)."""
+    rng = np.random.default_rng(seed)
+    for _ in range(index + 1):
+        case = draw_accuracy_case(rng)
+    tets = tetrahedralize(*dataset(case["name"]))
+    lo, hi = tets.GetPointData().GetScalars().GetRange()
+    prop = property_for((lo, hi), diagonal(tets) / case["unit_div"], opacities=case["opacities"],
+                        colors=case["colors"])
+    return case, tets, prop
+
+
 class BruteForceReference:
     """An independent exact reference for single pixels: the ray against
     every tetrahedron (barycentric coordinates are affine along the ray, so
