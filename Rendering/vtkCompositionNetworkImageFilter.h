@@ -182,6 +182,9 @@ public:
   vtkIdType GetNumberOfTriangles();
   vtkIdType GetNumberOfFragments();
   vtkIdType GetNumberOfCycleBreaks();
+  /** Seconds.  The sort's includes the gap relations and the pixel boxes
+   *  (computed beside the topological sort's serial loop, after the other
+   *  sorts); binning is the order's cut into tiles. */
   double GetSortTime();
   double GetProjectionTime();
   double GetBinningTime();

@@ -76,11 +76,13 @@ public:
   /**
    * Work of the caller's that does not depend on the order, for the next
    * ComputeOrder(): a sort with a serial phase runs it on a thread of its
-   * own during that phase, so that the other core is not idle.  Returns
-   * whether the work is still to do (the sort had no use for it): then the
-   * caller does it, in parallel.
+   * own during that phase, so that the other core is not idle.
    */
   void SetConcurrentWork(std::function<void()> work) { this->ConcurrentWork = std::move(work); }
+  /**
+   * After ComputeOrder(): whether the work set is still to do (the sort had
+   * no serial phase for it); then the caller does it, in parallel.  Clears it.
+   */
   bool ConcurrentWorkPending()
   {
     const bool pending = static_cast<bool>(this->ConcurrentWork);

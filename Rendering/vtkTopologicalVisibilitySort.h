@@ -53,7 +53,7 @@ protected:
 
 private:
   // Per cell, what Kahn's algorithm reads and writes when it emits the cell
-  // or a neighbour releases it, together (32 bytes: one cache miss, not
+  // or a neighbour releases it, together (28 bytes: one cache miss, not
   // one an array).
   struct KahnCell
   {
