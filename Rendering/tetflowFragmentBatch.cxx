@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <initializer_list>
 
 #include "tetflowSIMD.h"
 
@@ -73,37 +74,39 @@ struct FloatTables
 };
 
 // Thin segments (a, b <= 0.1): 1 - Psi = sum_n (-1)^(n+1)/n! int_0^1 g^n,
-// g = a u + k u^2 (the series of ThinMeanTransmittance without its leading
-// 1), and 1 - zeta = 1 - e^-m, m = (a + b)/2, to m^6 (remainder < 3e-11 m).
+// g = a u + k u^2, k = (b - a)/2 (the series of ThinMeanTransmittance
+// without its leading 1) to n = 5, multiplied out into a polynomial in a
+// and b of degree 5 (exact rational coefficients) and evaluated by Horner's
+// rule in a over polynomials in b: 20 multiply-adds.  1 - zeta = 1 - e^-m,
+// m = (a + b)/2, to m^6 (remainder < 3e-11 m).  Each term is ten times the
+// next at most, so Horner's rule loses no digits.
+TETFLOW_AVX2 inline __m256 Poly(__m256 x, std::initializer_list<float> c)
+{
+  // c[0] + x (c[1] + x (c[2] + ...)).
+  const float* k = c.end() - 1;
+  __m256 p = _mm256_set1_ps(*k);
+  while (k != c.begin())
+  {
+    --k;
+    p = _mm256_fmadd_ps(p, x, _mm256_set1_ps(*k));
+  }
+  return p;
+}
+
 TETFLOW_AVX2 inline void ThinWeights8(__m256 a, __m256 b, __m256& oneMinusPsi, __m256& oneMinusZeta)
 {
-  const __m256 k = _mm256_mul_ps(cf(0.5f), _mm256_sub_ps(b, a));
-  const __m256 a2 = _mm256_mul_ps(a, a), k2 = _mm256_mul_ps(k, k), ak = _mm256_mul_ps(a, k);
-  const __m256 a3 = _mm256_mul_ps(a2, a), k3 = _mm256_mul_ps(k2, k);
-  const __m256 g1 = _mm256_fmadd_ps(a, cf(0.5f), _mm256_mul_ps(k, cf(1.0f / 3)));
-  const __m256 g2 = _mm256_fmadd_ps(a2, cf(1.0f / 3), _mm256_fmadd_ps(ak, cf(0.5f), _mm256_mul_ps(k2, cf(0.2f))));
-  const __m256 g3 = _mm256_fmadd_ps(a3, cf(0.25f),
-    _mm256_fmadd_ps(_mm256_mul_ps(a2, k), cf(0.6f),
-      _mm256_fmadd_ps(_mm256_mul_ps(a, k2), cf(0.5f), _mm256_mul_ps(k3, cf(1.0f / 7)))));
-  const __m256 g4 = _mm256_fmadd_ps(_mm256_mul_ps(a2, a2), cf(0.2f),
-    _mm256_fmadd_ps(_mm256_mul_ps(a3, k), cf(2.0f / 3),
-      _mm256_fmadd_ps(_mm256_mul_ps(a2, k2), cf(6.0f / 7),
-        _mm256_fmadd_ps(_mm256_mul_ps(a, k3), cf(0.5f), _mm256_mul_ps(_mm256_mul_ps(k2, k2), cf(1.0f / 9))))));
-  const __m256 g5 = _mm256_fmadd_ps(_mm256_mul_ps(_mm256_mul_ps(a2, a2), a), cf(1.0f / 6),
-    _mm256_fmadd_ps(_mm256_mul_ps(_mm256_mul_ps(a2, a2), k), cf(5.0f / 7),
-      _mm256_fmadd_ps(_mm256_mul_ps(a3, k2), cf(1.25f),
-        _mm256_fmadd_ps(_mm256_mul_ps(a2, k3), cf(10.0f / 9),
-          _mm256_fmadd_ps(_mm256_mul_ps(a, _mm256_mul_ps(k2, k2)), cf(0.5f),
-            _mm256_mul_ps(_mm256_mul_ps(k2, k3), cf(1.0f / 11)))))));
-  const __m256 w = _mm256_fmadd_ps(g5, cf(1.0f / 120), _mm256_fnmadd_ps(g4, cf(1.0f / 24), _mm256_mul_ps(g3, cf(1.0f / 6))));
-  oneMinusPsi = _mm256_add_ps(_mm256_fnmadd_ps(g2, cf(0.5f), g1), w);
+  const __m256 q0 = _mm256_mul_ps(b, Poly(b, { 1.0f / 6, -1.0f / 40, 1.0f / 336, -1.0f / 3456, 1.0f / 42240 }));
+  const __m256 q1 = Poly(b, { 1.0f / 3, -3.0f / 40, 1.0f / 84, -5.0f / 3456, 1.0f / 7040 });
+  const __m256 q2 = Poly(b, { -1.0f / 15, 29.0f / 1680, -23.0f / 8064, 67.0f / 190080 });
+  const __m256 q3 = Poly(b, { 1.0f / 105, -65.0f / 24192, 29.0f / 63360 });
+  const __m256 q4 = Poly(b, { -1.0f / 945, 281.0f / 887040 });
+  __m256 p = _mm256_fmadd_ps(a, cf(1.0f / 10395), q4);
+  p = _mm256_fmadd_ps(a, p, q3);
+  p = _mm256_fmadd_ps(a, p, q2);
+  p = _mm256_fmadd_ps(a, p, q1);
+  oneMinusPsi = _mm256_fmadd_ps(a, p, q0);
   const __m256 m = _mm256_mul_ps(cf(0.5f), _mm256_add_ps(a, b));
-  __m256 q = _mm256_fnmadd_ps(m, cf(1.0f / 6), cf(1.0f));
-  q = _mm256_fnmadd_ps(_mm256_mul_ps(m, cf(0.2f)), q, cf(1.0f));
-  q = _mm256_fnmadd_ps(_mm256_mul_ps(m, cf(0.25f)), q, cf(1.0f));
-  q = _mm256_fnmadd_ps(_mm256_mul_ps(m, cf(1.0f / 3)), q, cf(1.0f));
-  q = _mm256_fnmadd_ps(_mm256_mul_ps(m, cf(0.5f)), q, cf(1.0f));
-  oneMinusZeta = _mm256_mul_ps(m, q);
+  oneMinusZeta = _mm256_mul_ps(m, Poly(m, { 1.0f, -1.0f / 2, 1.0f / 6, -1.0f / 24, 1.0f / 120, -1.0f / 720 }));
 }
 
 // Psi of moderate segments (a, b <= 2): the 6-point Gauss-Legendre rule.
@@ -310,7 +313,7 @@ TETFLOW_AVX2 void IntegrateAVX2(const TransferFunction& tf, FragmentBatch& b)
   _mm_setcsr(csr | 0x8040);  // FTZ and DAZ
   const FloatTables tables(tf);
   const int n8 = b.Count & ~7;
-  int left[FragmentBatch::Capacity];
+  int left[FragmentBatch::Capacity + 8];
   int nleft = 0;
   // First every group's lookup (short iterations whose dependent gathers
   // the processor overlaps), then the integrals.
@@ -336,13 +339,11 @@ TETFLOW_AVX2 void IntegrateAVX2(const TransferFunction& tf, FragmentBatch& b)
     {
       _mm256_storeu_ps(b.Color[c] + k, out[c]);
     }
-    for (int lane = 0; rest && lane < 8; ++lane)
-    {
-      if (rest & (1 << lane))
-      {
-        left[nleft++] = k + lane;
-      }
-    }
+    // The lanes left, appended without branches (a branch a lane, taken
+    // at random, cost more than the integral).
+    const __m256i order = _mm256_load_si256(reinterpret_cast<const __m256i*>(LaneCompress.Lanes[rest]));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(left + nleft), _mm256_add_epi32(_mm256_set1_epi32(k), order));
+    nleft += __builtin_popcount(static_cast<unsigned>(rest));
   }
   for (int k = n8; k < b.Count; ++k)
   {
@@ -398,6 +399,28 @@ bool DetectAVX2()
 #endif
 }
 }
+
+#ifdef TETFLOW_AVX2_PATH
+LaneCompressTable::LaneCompressTable()
+{
+  for (int mask = 0; mask < 256; ++mask)
+  {
+    int n = 0;
+    for (int lane = 0; lane < 8; ++lane)
+    {
+      if (mask & (1 << lane))
+      {
+        this->Lanes[mask][n++] = lane;
+      }
+    }
+    for (; n < 8; ++n)
+    {
+      this->Lanes[mask][n] = 0;
+    }
+  }
+}
+const LaneCompressTable LaneCompress;
+#endif
 
 bool UsesAVX2()
 {

@@ -6,6 +6,8 @@
 #ifndef tetflowSIMD_h
 #define tetflowSIMD_h
 
+#include <cstdint>
+
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #include <immintrin.h>
 #define TETFLOW_AVX2_PATH 1
@@ -24,6 +26,18 @@ namespace tetflow
 {
 /** Whether the AVX2 kernels run on this processor (decided once). */
 bool UsesAVX2();
+
+#ifdef TETFLOW_AVX2_PATH
+/** Lane permutations that move the lanes set in an 8-bit mask to the front
+ *  (the others after them as lane 0): AVX2 has no compress instruction, so
+ *  _mm256_permutevar8x32 with Lanes[mask] packs the lanes a mask keeps. */
+struct LaneCompressTable
+{
+  alignas(32) int32_t Lanes[256][8];
+  LaneCompressTable();
+};
+extern const LaneCompressTable LaneCompress;
+#endif
 }
 
 #endif

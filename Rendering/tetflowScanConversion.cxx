@@ -165,31 +165,6 @@ void ScanScalar(const Planes& p, const ScanTarget& target, const ScanScratch& sc
 }
 
 #ifdef TETFLOW_AVX2_PATH
-// Lane permutations that move the lanes set in a mask to the front.
-struct CompressTable
-{
-  alignas(32) int32_t Lanes[256][8];
-  CompressTable()
-  {
-    for (int mask = 0; mask < 256; ++mask)
-    {
-      int n = 0;
-      for (int lane = 0; lane < 8; ++lane)
-      {
-        if (mask & (1 << lane))
-        {
-          this->Lanes[mask][n++] = lane;
-        }
-      }
-      for (; n < 8; ++n)
-      {
-        this->Lanes[mask][n] = 0;
-      }
-    }
-  }
-};
-const CompressTable Compress;
-
 TETFLOW_AVX2 inline __m256 Affine8(const float* f, __m256 di, __m256 dj)
 {
   return _mm256_add_ps(
@@ -232,7 +207,11 @@ TETFLOW_AVX2 inline void SilhouetteSegmentsAVX2(const ScanSetup& p, Segments& se
   seg.Count = 6;
 }
 
-// CandidatePixels four rows at a time.
+// CandidatePixels four rows at a time: each segment's span of the rows
+// (the rows it does not cross: +-inf), reduced by a tree of min and max
+// (the same values in any order: they are finite), so that the segments
+// do not wait on each other; each row's first eight pixels written
+// whatever the row's length, so that short rows take no branch.
 TETFLOW_AVX2 int CandidatePixelsAVX2(const ScanSetup& p, int width, ScanScratch& scratch)
 {
   ReserveCandidates(p, scratch);
@@ -244,52 +223,159 @@ TETFLOW_AVX2 int CandidatePixelsAVX2(const ScanSetup& p, int width, ScanScratch&
   const __m256d rowOffsets = _mm256_setr_pd(0, 1, 2, 3);
   const __m256 laneOffsets = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7);
   const __m256i laneIndex = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256d infinity = _mm256_set1_pd(INFINITY), minusInfinity = _mm256_set1_pd(-INFINITY);
+  float* di = scratch.DI.data();
+  float* djs = scratch.DJ.data();
+  int32_t* pixels = scratch.Pixel.data();
   int n = 0;
   for (int j0 = p.Y0; j0 <= p.Y1; j0 += 4)
   {
     const __m256d y = _mm256_add_pd(_mm256_set1_pd(j0), rowOffsets);
-    __m256d xmin = _mm256_set1_pd(p.HasSilhouette ? INFINITY : static_cast<double>(p.X0));
-    __m256d xmax = _mm256_set1_pd(p.HasSilhouette ? -INFINITY : static_cast<double>(p.X1));
-    for (int k = 0; k < seg.Count; ++k)
+    __m256d xmin, xmax;
+    if (p.HasSilhouette)
     {
-      const __m256d in = _mm256_and_pd(_mm256_cmp_pd(y, _mm256_set1_pd(seg.Low[k]), _CMP_GE_OQ),
-        _mm256_cmp_pd(y, _mm256_set1_pd(seg.High[k]), _CMP_LE_OQ));
-      const __m256d x = _mm256_add_pd(_mm256_set1_pd(seg.X[k]),
-        _mm256_mul_pd(_mm256_sub_pd(y, _mm256_set1_pd(seg.Y[k])), _mm256_set1_pd(seg.Slope[k])));
-      const __m256d other = _mm256_set1_pd(seg.Other[k]);
-      // (a < b ? a : b is _mm256_min_pd(a, b); a < b ? b : a is max(b, a).)
-      const __m256d lo = _mm256_min_pd(other, x), hi = _mm256_max_pd(other, x);
-      xmin = _mm256_blendv_pd(xmin, _mm256_min_pd(lo, xmin), in);
-      xmax = _mm256_blendv_pd(xmax, _mm256_max_pd(hi, xmax), in);
+      __m256d lo[6], hi[6];
+      for (int k = 0; k < 6; ++k)
+      {
+        const __m256d in = _mm256_and_pd(_mm256_cmp_pd(y, _mm256_set1_pd(seg.Low[k]), _CMP_GE_OQ),
+          _mm256_cmp_pd(y, _mm256_set1_pd(seg.High[k]), _CMP_LE_OQ));
+        const __m256d x = _mm256_add_pd(_mm256_set1_pd(seg.X[k]),
+          _mm256_mul_pd(_mm256_sub_pd(y, _mm256_set1_pd(seg.Y[k])), _mm256_set1_pd(seg.Slope[k])));
+        const __m256d other = _mm256_set1_pd(seg.Other[k]);
+        lo[k] = _mm256_blendv_pd(infinity, _mm256_min_pd(other, x), in);
+        hi[k] = _mm256_blendv_pd(minusInfinity, _mm256_max_pd(other, x), in);
+      }
+      xmin = _mm256_min_pd(_mm256_min_pd(_mm256_min_pd(lo[0], lo[1]), _mm256_min_pd(lo[2], lo[3])),
+        _mm256_min_pd(lo[4], lo[5]));
+      xmax = _mm256_max_pd(_mm256_max_pd(_mm256_max_pd(hi[0], hi[1]), _mm256_max_pd(hi[2], hi[3])),
+        _mm256_max_pd(hi[4], hi[5]));
+    }
+    else
+    {
+      xmin = _mm256_set1_pd(static_cast<double>(p.X0));
+      xmax = _mm256_set1_pd(static_cast<double>(p.X1));
     }
     const __m256d has = _mm256_cmp_pd(xmin, xmax, _CMP_LE_OQ);
     const __m128i i0v = _mm_max_epi32(_mm_set1_epi32(p.X0),
       _mm256_cvttpd_epi32(_mm256_blendv_pd(_mm256_setzero_pd(), _mm256_ceil_pd(xmin), has)));
     const __m128i i1v = _mm_min_epi32(_mm_set1_epi32(p.X1),
       _mm256_cvttpd_epi32(_mm256_blendv_pd(_mm256_set1_pd(-1.0), _mm256_floor_pd(xmax), has)));
-    alignas(16) int32_t first[4], last[4];
+    // Rows past the rectangle's last take none.
+    const __m128i rowsLeft = _mm_cmpgt_epi32(_mm_set1_epi32(p.Y1 - j0 + 1), _mm_setr_epi32(0, 1, 2, 3));
+    const __m128i lengths = _mm_and_si128(rowsLeft, _mm_max_epi32(_mm_setzero_si128(), _mm_sub_epi32(
+      _mm_add_epi32(i1v, _mm_set1_epi32(1)), i0v)));
+    alignas(16) int32_t first[4], length[4];
     _mm_store_si128(reinterpret_cast<__m128i*>(first), i0v);
-    _mm_store_si128(reinterpret_cast<__m128i*>(last), i1v);
-    const int hasRows = _mm256_movemask_pd(has);
-    for (int r = 0; r < 4 && j0 + r <= p.Y1; ++r)
+    _mm_store_si128(reinterpret_cast<__m128i*>(length), lengths);
+    for (int r = 0; r < 4; ++r)
     {
-      if (!(hasRows & (1 << r)))
-      {
-        continue;
-      }
       const int32_t row = (j0 + r) * width;
       const __m256 dj = _mm256_set1_ps(static_cast<float>(j0 + r - p.Y0));
-      for (int i = first[r]; i <= last[r]; i += 8)
+      for (int i = first[r], left = length[r];;)
       {
-        _mm256_storeu_ps(scratch.DI.data() + n, _mm256_add_ps(_mm256_set1_ps(static_cast<float>(i - p.X0)), laneOffsets));
-        _mm256_storeu_ps(scratch.DJ.data() + n, dj);
-        _mm256_storeu_si256(reinterpret_cast<__m256i*>(scratch.Pixel.data() + n),
-          _mm256_add_epi32(_mm256_set1_epi32(row + i), laneIndex));
-        n += std::min(8, last[r] - i + 1);
+        _mm256_storeu_ps(di + n, _mm256_add_ps(_mm256_set1_ps(static_cast<float>(i - p.X0)), laneOffsets));
+        _mm256_storeu_ps(djs + n, dj);
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(pixels + n), _mm256_add_epi32(_mm256_set1_epi32(row + i), laneIndex));
+        n += std::min(8, left);
+        if (left <= 8)
+        {
+          break;
+        }
+        left -= 8;
+        i += 8;
       }
     }
   }
   return n;
+}
+
+TETFLOW_AVX2 inline __m256d Affine4(const double* f, __m256d di, __m256d dj)
+{
+  return _mm256_add_pd(
+    _mm256_add_pd(_mm256_set1_pd(f[0]), _mm256_mul_pd(_mm256_set1_pd(f[2]), dj)),
+    _mm256_mul_pd(_mm256_set1_pd(f[1]), di));
+}
+
+// ScanScalar over the double planes (ScanSetup::Exact), four pixels at a
+// time: the same operations in the same order, so the same fragments.
+TETFLOW_AVX2 void ScanExactAVX2(const ScanSetup& setup, const ScanTarget& target, const ScanScratch& scratch,
+  int n, FragmentBatch& batch, int64_t& count)
+{
+  const auto& p = setup.Exact;
+  const __m256d zero = _mm256_setzero_pd();
+  const __m128i laneIndex = _mm_setr_epi32(0, 1, 2, 3);
+  const __m256d tref = _mm256_set1_pd(p.TRef);
+  const __m128 absMask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
+  const __m128 infinity = _mm_set1_ps(INFINITY);
+  for (int k = 0; k < n; k += 4)
+  {
+    const __m128i inList = _mm_cmpgt_epi32(_mm_set1_epi32(n - k), laneIndex);
+    const __m256d di = _mm256_cvtps_pd(_mm_loadu_ps(scratch.DI.data() + k));
+    const __m256d dj = _mm256_cvtps_pd(_mm_loadu_ps(scratch.DJ.data() + k));
+    const __m128i pix = _mm_loadu_si128(reinterpret_cast<const __m128i*>(scratch.Pixel.data() + k));
+    const __m128 inListPs = _mm_castsi128_ps(inList);
+    __m256d lo = target.MinT ? _mm256_cvtps_pd(_mm_mask_i32gather_ps(_mm_setzero_ps(), target.MinT, pix, inListPs, 4))
+                             : zero;
+    __m256d hi = target.MaxT ? _mm256_cvtps_pd(_mm_mask_i32gather_ps(_mm_setzero_ps(), target.MaxT, pix, inListPs, 4))
+                             : _mm256_set1_pd(1.0);
+    lo = _mm256_sub_pd(lo, tref);
+    hi = _mm256_sub_pd(hi, tref);
+    const __m128 alpha = batch.SawOpaque
+      ? _mm_mask_i32gather_ps(_mm_setzero_ps(), target.RGBA + 3, _mm_slli_epi32(pix, 2), inListPs, 4)
+      : _mm_setzero_ps();
+    const __m128 rayLength = _mm_mask_i32gather_ps(_mm_setzero_ps(), target.RayLength, pix, inListPs, 4);
+    __m256d empty = zero;
+    for (int m = 0; m < 4; ++m)
+    {
+      const __m256d num = Affine4(p.Num[m], di, dj);
+      const __m256d den = Affine4(p.Den[m], di, dj);
+      const __m256d t = _mm256_div_pd(num, den);
+      hi = _mm256_blendv_pd(hi, _mm256_min_pd(t, hi), _mm256_cmp_pd(den, zero, _CMP_GT_OQ));
+      lo = _mm256_blendv_pd(lo, _mm256_max_pd(t, lo), _mm256_cmp_pd(den, zero, _CMP_LT_OQ));
+      empty = _mm256_or_pd(empty,
+        _mm256_and_pd(_mm256_cmp_pd(den, zero, _CMP_EQ_OQ), _mm256_cmp_pd(num, zero, _CMP_LT_OQ)));
+    }
+    const int hits = _mm256_movemask_pd(_mm256_andnot_pd(empty, _mm256_cmp_pd(hi, lo, _CMP_GT_OQ)));
+    const __m256d s = Affine4(p.S, di, dj);
+    const __m256d ds = Affine4(p.T, di, dj);
+    const __m128 front = _mm256_cvtpd_ps(_mm256_add_pd(s, _mm256_mul_pd(lo, ds)));
+    const __m128 back = _mm256_cvtpd_ps(_mm256_add_pd(s, _mm256_mul_pd(hi, ds)));
+    const __m128 length = _mm256_cvtpd_ps(_mm256_mul_pd(_mm256_sub_pd(hi, lo), _mm256_cvtps_pd(rayLength)));
+    __m128 valid = _mm_and_ps(inListPs, _mm_cmplt_ps(alpha, _mm_set1_ps(Opaque)));
+    // Overflowed view arithmetic (absurd coordinates): no fragment.
+    valid = _mm_and_ps(valid, _mm_cmplt_ps(_mm_and_ps(front, absMask), infinity));
+    valid = _mm_and_ps(valid, _mm_cmplt_ps(_mm_and_ps(back, absMask), infinity));
+    valid = _mm_and_ps(valid, _mm_cmplt_ps(_mm_and_ps(length, absMask), infinity));
+    int mask = hits & _mm_movemask_ps(valid);
+    if (!mask)
+    {
+      continue;
+    }
+    alignas(16) float f[4], b[4], l[4];
+    alignas(16) int32_t q[4];
+    _mm_store_ps(f, front);
+    _mm_store_ps(b, back);
+    _mm_store_ps(l, length);
+    _mm_store_si128(reinterpret_cast<__m128i*>(q), pix);
+    // Flushed where ScanScalar flushes; after a flush, the pixels' opacity
+    // as ScanScalar reads it (the flush may have made them opaque).
+    bool flushed = false;
+    for (; mask; mask &= mask - 1)
+    {
+      const int lane = __builtin_ctz(static_cast<unsigned>(mask));
+      if (flushed && batch.SawOpaque && target.RGBA[4 * static_cast<size_t>(q[lane]) + 3] >= Opaque)
+      {
+        continue;
+      }
+      if (batch.Count > FragmentBatch::Capacity - 8)
+      {
+        batch.Flush(*target.TF, target.RGBA);
+        flushed = true;
+      }
+      batch.Add(q[lane], f[lane], b[lane], l[lane]);
+      ++count;
+    }
+  }
 }
 
 TETFLOW_AVX2 void ScanAVX2(const ScanSetup& p, const ScanTarget& target, ScanScratch& scratch,
@@ -345,7 +431,7 @@ TETFLOW_AVX2 void ScanAVX2(const ScanSetup& p, const ScanTarget& target, ScanScr
     {
       batch.Flush(*target.TF, target.RGBA);
     }
-    const __m256i order = _mm256_load_si256(reinterpret_cast<const __m256i*>(Compress.Lanes[mask]));
+    const __m256i order = _mm256_load_si256(reinterpret_cast<const __m256i*>(LaneCompress.Lanes[mask]));
     const int at = batch.Count;
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(batch.Pixel + at), _mm256_permutevar8x32_epi32(pix, order));
     _mm256_storeu_ps(batch.Front + at, _mm256_permutevar8x32_ps(front, order));
@@ -368,7 +454,7 @@ int64_t ScanConvert(
   {
     if (setup.UseExact)
     {
-      ScanScalar(setup.Exact, target, scratch, CandidatePixelsAVX2(setup, target.Width, scratch), batch, count);
+      ScanExactAVX2(setup, target, scratch, CandidatePixelsAVX2(setup, target.Width, scratch), batch, count);
       return count;
     }
     ScanAVX2(setup, target, scratch, batch, count);

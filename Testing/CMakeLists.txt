@@ -70,3 +70,9 @@ tetflow_python_test(Python.RendererInvarianceOxygenPost TestRendererInvariance.p
 add_executable(TestRaySegmentIntegral Cxx/TestRaySegmentIntegral.cxx)
 target_include_directories(TestRaySegmentIntegral PRIVATE "${CMAKE_SOURCE_DIR}/Rendering")
 add_test(NAME Cxx.RaySegmentIntegral COMMAND TestRaySegmentIntegral)
+
+# C++ unit test of the fragment batch's kernels against the double integral.
+add_executable(TestFragmentBatch Cxx/TestFragmentBatch.cxx)
+target_include_directories(TestFragmentBatch PRIVATE "${CMAKE_SOURCE_DIR}/Rendering")
+target_link_libraries(TestFragmentBatch PRIVATE TetFlow::Rendering VTK::RenderingCore)
+add_test(NAME Cxx.FragmentBatch COMMAND TestFragmentBatch)
