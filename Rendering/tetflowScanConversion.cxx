@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 #include "tetflowSIMD.h"
@@ -23,8 +24,9 @@ constexpr float Opaque = FragmentBatch::Opaque;
 // fragments.
 struct Segments
 {
-  // Other: the far end's x if horizontal.  (Room for eight: the vector
-  // version writes four at a time.)
+  // Other: the far end's x if horizontal, else NaN (a row's span takes
+  // min(Other, x) and max(Other, x): x alone, the crossing, when Other is
+  // NaN).  (Room for eight: the vector version writes four at a time.)
   double Low[8], High[8], X[8], Y[8], Slope[8], Other[8];
   int Count = 0;
 };
@@ -50,7 +52,7 @@ TETFLOW_ALWAYS_INLINE void SilhouetteSegments(const ScanSetup& p, Segments& seg)
       seg.X[k] = u[0];
       seg.Y[k] = u[1];
       seg.Slope[k] = horizontal ? 0.0 : (v[0] - u[0]) / (v[1] - u[1]);
-      seg.Other[k] = horizontal ? v[0] : u[0];
+      seg.Other[k] = horizontal ? v[0] : std::numeric_limits<double>::quiet_NaN();
     }
   }
 }
@@ -202,7 +204,7 @@ TETFLOW_AVX2 inline void SilhouetteSegmentsAVX2(const ScanSetup& p, Segments& se
     _mm256_storeu_pd(seg.X + 4 * half, ux);
     _mm256_storeu_pd(seg.Y + 4 * half, uy);
     _mm256_storeu_pd(seg.Slope + 4 * half, slope);
-    _mm256_storeu_pd(seg.Other + 4 * half, _mm256_blendv_pd(ux, vx, horizontal));
+    _mm256_storeu_pd(seg.Other + 4 * half, _mm256_blendv_pd(_mm256_set1_pd(std::numeric_limits<double>::quiet_NaN()), vx, horizontal));
   }
   seg.Count = 6;
 }
