@@ -896,8 +896,11 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
     {
       int64_t* count = &this->ChunkCount[c * ntiles];
       std::array<int, 4>& cover = coveredIn[c];
-      for (vtkIdType i = c * chunk; i < std::min(norder, (c + 1) * chunk); ++i)
+      const vtkIdType end = std::min(norder, (c + 1) * chunk);
+      for (vtkIdType i = c * chunk; i < end; ++i)
       {
+        // The boxes are read in visibility order, scattered: fetch ahead.
+        __builtin_prefetch(&this->PixelBox[4 * this->Order[std::min(i + 32, end - 1)]]);
         const int32_t* b = &this->PixelBox[4 * this->Order[i]];
         if (b[0] < 0)
         {
@@ -950,8 +953,10 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
     for (vtkIdType c = cb; c < ce; ++c)
     {
       int64_t* fill = &this->ChunkCount[c * ntiles];
-      for (vtkIdType i = c * chunk; i < std::min(norder, (c + 1) * chunk); ++i)
+      const vtkIdType end = std::min(norder, (c + 1) * chunk);
+      for (vtkIdType i = c * chunk; i < end; ++i)
       {
+        __builtin_prefetch(&this->PixelBox[4 * this->Order[std::min(i + 32, end - 1)]]);
         const int32_t t = this->Order[i];
         const int32_t* b = &this->PixelBox[4 * t];
         if (b[0] < 0)

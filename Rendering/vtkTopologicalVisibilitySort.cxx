@@ -195,6 +195,8 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end; ++i)
     {
+      // Scattered writes, their lines fetched ahead.
+      __builtin_prefetch(&cells[this->ByKey[std::min(i + 32, end - 1)]], 1);
       cells[this->ByKey[i]].Rank = static_cast<int32_t>(i);
     }
   });
