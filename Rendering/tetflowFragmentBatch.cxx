@@ -54,13 +54,14 @@ TETFLOW_AVX2 inline __m256 cf(float v)
 struct FloatTables
 {
   const int32_t* First;
-  const float *Node, *Start, *Next, *Value[4], *Slope[4];
+  const float *Node, *Start, *Next, *Value[4], *Piece;
   float Origin, Scale, LastBucket;
   explicit FloatTables(const TransferFunction& tf)
     : First(tf.BucketFirst.data())
     , Node(tf.BucketNodeF.data())
     , Start(tf.PadStartF.data())
     , Next(tf.PadNextF.data())
+    , Piece(tf.PadPieceF.data())
     , Origin(static_cast<float>(tf.X[0]))
     , Scale(static_cast<float>(tf.BucketScale))
     , LastBucket(static_cast<float>(tf.Bucket.size() - 1))
@@ -68,7 +69,6 @@ struct FloatTables
     for (int c = 0; c < 4; ++c)
     {
       this->Value[c] = tf.PadValueF[c].data();
-      this->Slope[c] = tf.PadSlopeF[c].data();
     }
   }
 };
@@ -181,20 +181,48 @@ TETFLOW_AVX2 inline int SinglePieceLookup8(const FloatTables& tf, __m256 sf, __m
   return _mm256_movemask_ps(simple);
 }
 
+// The value and slope of eight lanes' intervals (index[0..7]): one load of
+// each lane's eight floats (PadPieceF) and a transpose, cheaper than eight
+// gathers.
+TETFLOW_AVX2 inline void Pieces8(const FloatTables& tf, const int32_t* index, __m256 value[4], __m256 slope[4])
+{
+  __m256 r[8];
+  for (int lane = 0; lane < 8; ++lane)
+  {
+    r[lane] = _mm256_loadu_ps(tf.Piece + 8 * static_cast<size_t>(index[lane]));
+  }
+  const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
+  const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
+  const __m256 t4 = _mm256_unpacklo_ps(r[4], r[5]), t5 = _mm256_unpackhi_ps(r[4], r[5]);
+  const __m256 t6 = _mm256_unpacklo_ps(r[6], r[7]), t7 = _mm256_unpackhi_ps(r[6], r[7]);
+  const __m256 u0 = _mm256_shuffle_ps(t0, t2, 0x44), u1 = _mm256_shuffle_ps(t0, t2, 0xEE);
+  const __m256 u2 = _mm256_shuffle_ps(t1, t3, 0x44), u3 = _mm256_shuffle_ps(t1, t3, 0xEE);
+  const __m256 u4 = _mm256_shuffle_ps(t4, t6, 0x44), u5 = _mm256_shuffle_ps(t4, t6, 0xEE);
+  const __m256 u6 = _mm256_shuffle_ps(t5, t7, 0x44), u7 = _mm256_shuffle_ps(t5, t7, 0xEE);
+  value[0] = _mm256_permute2f128_ps(u0, u4, 0x20);
+  value[1] = _mm256_permute2f128_ps(u1, u5, 0x20);
+  value[2] = _mm256_permute2f128_ps(u2, u6, 0x20);
+  value[3] = _mm256_permute2f128_ps(u3, u7, 0x20);
+  slope[0] = _mm256_permute2f128_ps(u0, u4, 0x31);
+  slope[1] = _mm256_permute2f128_ps(u1, u5, 0x31);
+  slope[2] = _mm256_permute2f128_ps(u2, u6, 0x31);
+  slope[3] = _mm256_permute2f128_ps(u3, u7, 0x31);
+}
+
 // The integral of eight fragments within their intervals (found by
 // SinglePieceLookup8; `simple` its lanes).  Returns the lanes it could not
 // do (not simple, or deeper than 2): those are left to the walk.
-TETFLOW_AVX2 int SinglePieceIntegral8(const FloatTables& tf, __m256 sf, __m256 sb, __m256 length, __m256i index,
+TETFLOW_AVX2 int SinglePieceIntegral8(const FloatTables& tf, __m256 sf, __m256 sb, __m256 length, const int32_t* index,
   __m256 start, int simple, __m256 out[4])
 {
   const __m256 w = _mm256_sub_ps(sf, start);
   const __m256 ds = _mm256_sub_ps(sb, sf);
-  __m256 front[4], back[4];
+  __m256 front[4], back[4], value[4], slope[4];
+  Pieces8(tf, index, value, slope);
   for (int c = 0; c < 4; ++c)
   {
-    const __m256 slope = _mm256_i32gather_ps(tf.Slope[c], index, 4);
-    front[c] = _mm256_fmadd_ps(w, slope, _mm256_i32gather_ps(tf.Value[c], index, 4));
-    back[c] = _mm256_fmadd_ps(ds, slope, front[c]);
+    front[c] = _mm256_fmadd_ps(w, slope[c], value[c]);
+    back[c] = _mm256_fmadd_ps(ds, slope[c], front[c]);
   }
   const __m256 da = _mm256_mul_ps(front[3], length), db = _mm256_mul_ps(back[3], length);
   const __m256 moderate = _mm256_and_ps(_mm256_cmp_ps(da, cf(2.0f), _CMP_LE_OQ), _mm256_cmp_ps(db, cf(2.0f), _CMP_LE_OQ));
@@ -227,10 +255,11 @@ TETFLOW_AVX2 int Integrate8(const FloatTables& tf, __m256 sf, __m256 sb, __m256 
   __m256i index = Interval8(tf, sf, settled, start, above);
   // This interval: its start, start value and slope.
   __m256 base[4], slope[4], value[4], next[4];
+  alignas(32) int32_t lanes[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(lanes), index);
+  Pieces8(tf, lanes, base, slope);
   for (int c = 0; c < 4; ++c)
   {
-    base[c] = _mm256_i32gather_ps(tf.Value[c], index, 4);
-    slope[c] = _mm256_i32gather_ps(tf.Slope[c], index, 4);
     value[c] = _mm256_fmadd_ps(_mm256_sub_ps(sf, start), slope[c], base[c]);
     acc[c] = zero;
   }
@@ -288,11 +317,11 @@ TETFLOW_AVX2 int Integrate8(const FloatTables& tf, __m256 sf, __m256 sb, __m256 
     }
     index = nextIndex;
     u0 = u1;
+    _mm256_store_si256(reinterpret_cast<__m256i*>(lanes), index);
+    Pieces8(tf, lanes, base, slope);
     for (int c = 0; c < 4; ++c)
     {
       value[c] = next[c];
-      base[c] = _mm256_i32gather_ps(tf.Value[c], index, 4);
-      slope[c] = _mm256_i32gather_ps(tf.Slope[c], index, 4);
     }
     start = _mm256_i32gather_ps(tf.Start, index, 4);
     above = _mm256_i32gather_ps(tf.Next, index, 4);
@@ -333,8 +362,7 @@ TETFLOW_AVX2 void IntegrateAVX2(const TransferFunction& tf, FragmentBatch& b)
   {
     __m256 out[4];
     const int rest = SinglePieceIntegral8(tables, _mm256_loadu_ps(b.Front + k), _mm256_loadu_ps(b.Back + k),
-      _mm256_loadu_ps(b.Length + k), _mm256_load_si256(reinterpret_cast<const __m256i*>(index + k)),
-      _mm256_load_ps(start + k), simple[k / 8], out);
+      _mm256_loadu_ps(b.Length + k), index + k, _mm256_load_ps(start + k), simple[k / 8], out);
     for (int c = 0; c < 4; ++c)
     {
       _mm256_storeu_ps(b.Color[c] + k, out[c]);

@@ -213,10 +213,15 @@ void TransferFunction::Build(vtkVolumeProperty* property, const double range[2])
   toFloat(this->PadStart, this->PadStartF);
   toFloat(this->PadNext, this->PadNextF);
   toFloat(this->BucketNode, this->BucketNodeF);
+  this->PadPieceF.resize(8 * this->PadStart.size());
   for (int c = 0; c < 4; ++c)
   {
     toFloat(this->PadValue[c], this->PadValueF[c]);
-    toFloat(this->PadSlope[c], this->PadSlopeF[c]);
+    for (size_t k = 0; k < this->PadStart.size(); ++k)
+    {
+      this->PadPieceF[8 * k + c] = this->PadValueF[c][k];
+      this->PadPieceF[8 * k + 4 + c] = static_cast<float>(this->PadSlope[c][k]);
+    }
   }
 }
 

@@ -50,7 +50,11 @@ struct TransferFunction
   // The same in float, for the 8-lane integrals (their lookups are checked
   // against PadStartF and PadNextF, and any lane in doubt takes the scalar
   // double path).
-  std::vector<float> PadStartF, PadNextF, PadValueF[4], PadSlopeF[4], BucketNodeF;
+  std::vector<float> PadStartF, PadNextF, PadValueF[4], BucketNodeF;
+  // Per padded interval k, its value and slope together: PadValue[0..3][k]
+  // then PadSlope[0..3][k], in float (eight lanes' intervals read with
+  // eight loads and a transpose instead of eight gathers).
+  std::vector<float> PadPieceF;
 
   /** Samples component 0 of the property over [range[0], range[1]]. */
   void Build(vtkVolumeProperty* property, const double range[2]);
