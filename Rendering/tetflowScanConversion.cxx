@@ -19,7 +19,11 @@ constexpr float Opaque = FragmentBatch::Opaque;
 // row is spanned by the crossings of the six vertex-to-vertex segments
 // (the hull's edges are among them, and every crossing lies in the hull).
 // A segment crosses row y if y is within its ends' y; at x = u + (y - u_y)
-// slope (a horizontal one: both ends).  The scalar and AVX2 versions do the
+// slope (a horizontal one: both ends).  A rectangle of eight pixels or
+// fewer (half the tile items of a fine mesh) is tested whole, in row order:
+// the hull would save no vector of eight, only cost its set-up (the plane
+// test alone decides which pixels the tetrahedron covers; the hull only
+// spares testing pixels it does not).  The scalar and AVX2 versions do the
 // same arithmetic, so both kernels test the same list and find the same
 // fragments.
 struct Segments
@@ -69,9 +73,23 @@ inline void ReserveCandidates(const ScanSetup& p, ScanScratch& scratch)
   }
 }
 
+constexpr int SmallRectangle = 8;
+
 int CandidatePixels(const ScanSetup& p, int width, ScanScratch& scratch)
 {
   ReserveCandidates(p, scratch);
+  const int columns = p.X1 - p.X0 + 1, area = columns * (p.Y1 - p.Y0 + 1);
+  if (area <= SmallRectangle)
+  {
+    for (int k = 0; k < area; ++k)
+    {
+      const int dj = k / columns, di = k - dj * columns;
+      scratch.DI[k] = static_cast<float>(di);
+      scratch.DJ[k] = static_cast<float>(dj);
+      scratch.Pixel[k] = (p.Y0 + dj) * width + p.X0 + di;
+    }
+    return area;
+  }
   Segments seg;
   if (p.HasSilhouette)
   {
@@ -217,6 +235,22 @@ TETFLOW_AVX2 inline void SilhouetteSegmentsAVX2(const ScanSetup& p, Segments& se
 TETFLOW_AVX2 int CandidatePixelsAVX2(const ScanSetup& p, int width, ScanScratch& scratch)
 {
   ReserveCandidates(p, scratch);
+  const int columns = p.X1 - p.X0 + 1, area = columns * (p.Y1 - p.Y0 + 1);
+  if (area <= SmallRectangle)
+  {
+    // Lane k: row k / columns (exact in float: (k + 1/2) / columns is at
+    // least 1/16 from an integer), column k - row * columns.
+    const __m256 k = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7);
+    const __m256 c = _mm256_set1_ps(static_cast<float>(columns));
+    const __m256 dj = _mm256_floor_ps(_mm256_div_ps(_mm256_add_ps(k, _mm256_set1_ps(0.5f)), c));
+    const __m256 di = _mm256_sub_ps(k, _mm256_mul_ps(dj, c));
+    _mm256_storeu_ps(scratch.DI.data(), di);
+    _mm256_storeu_ps(scratch.DJ.data(), dj);
+    const __m256i pixel = _mm256_add_epi32(_mm256_set1_epi32(p.Y0 * width + p.X0),
+      _mm256_add_epi32(_mm256_mullo_epi32(_mm256_cvttps_epi32(dj), _mm256_set1_epi32(width)), _mm256_cvttps_epi32(di)));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(scratch.Pixel.data()), pixel);
+    return area;
+  }
   Segments seg;
   if (p.HasSilhouette)
   {
