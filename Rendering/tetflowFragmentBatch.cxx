@@ -2,6 +2,7 @@
 #include "tetflowTransferFunction.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <initializer_list>
 
@@ -341,7 +342,14 @@ TETFLOW_AVX2 void IntegrateAVX2(const TransferFunction& tf, FragmentBatch& b)
   const unsigned csr = _mm_getcsr();
   _mm_setcsr(csr | 0x8040);  // FTZ and DAZ
   const FloatTables tables(tf);
-  const int n8 = b.Count & ~7;
+  // Whole groups of eight, the last one padded with empty fragments (their
+  // lanes then dropped): each fragment takes the path its own values pick,
+  // wherever its batch began.
+  const int n8 = (b.Count + 7) & ~7;
+  for (int k = b.Count; k < n8; ++k)
+  {
+    b.Front[k] = b.Back[k] = b.Length[k] = 0.0f;
+  }
   int left[FragmentBatch::Capacity + 8];
   int nleft = 0;
   // First every group's lookup (short iterations whose dependent gathers
@@ -362,7 +370,8 @@ TETFLOW_AVX2 void IntegrateAVX2(const TransferFunction& tf, FragmentBatch& b)
   {
     __m256 out[4];
     const int rest = SinglePieceIntegral8(tables, _mm256_loadu_ps(b.Front + k), _mm256_loadu_ps(b.Back + k),
-      _mm256_loadu_ps(b.Length + k), index + k, _mm256_load_ps(start + k), simple[k / 8], out);
+      _mm256_loadu_ps(b.Length + k), index + k, _mm256_load_ps(start + k), simple[k / 8], out) &
+      ((1 << std::min(8, b.Count - k)) - 1);
     for (int c = 0; c < 4; ++c)
     {
       _mm256_storeu_ps(b.Color[c] + k, out[c]);
@@ -372,10 +381,6 @@ TETFLOW_AVX2 void IntegrateAVX2(const TransferFunction& tf, FragmentBatch& b)
     const __m256i order = _mm256_load_si256(reinterpret_cast<const __m256i*>(LaneCompress.Lanes[rest]));
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(left + nleft), _mm256_add_epi32(_mm256_set1_epi32(k), order));
     nleft += __builtin_popcount(static_cast<unsigned>(rest));
-  }
-  for (int k = n8; k < b.Count; ++k)
-  {
-    left[nleft++] = k;
   }
   for (int k = 0; k < nleft; k += 8)
   {
@@ -409,6 +414,84 @@ TETFLOW_AVX2 void IntegrateAVX2(const TransferFunction& tf, FragmentBatch& b)
     }
   }
   _mm_setcsr(csr);
+}
+
+// The composite of Flush, eight fragments at a time where their pixels are
+// distinct: a tetrahedron's fragments come in row order, so eight whose
+// pixel indices strictly increase are eight pixels (the others, where a
+// tetrahedron ends and the next begins, go one by one).  Both with fused
+// multiply-adds, so that a fragment's result does not depend on which way
+// it went (that is, on where its batch began).  Returns whether a pixel
+// became opaque.
+TETFLOW_AVX2 inline bool CompositeOne(const FragmentBatch& b, int k, float* rgba)
+{
+  float* out = rgba + 4 * static_cast<size_t>(b.Pixel[k]);
+  const float remaining = 1.0f - out[3];
+  out[0] = std::fma(remaining, b.Color[0][k], out[0]);
+  out[1] = std::fma(remaining, b.Color[1][k], out[1]);
+  out[2] = std::fma(remaining, b.Color[2][k], out[2]);
+  out[3] = std::min(1.0f, std::fma(remaining, b.Color[3][k], out[3]));
+  return out[3] >= FragmentBatch::Opaque;
+}
+
+TETFLOW_AVX2 bool CompositeAVX2(const FragmentBatch& b, float* rgba)
+{
+  const __m256 one = _mm256_set1_ps(1.0f), limit = _mm256_set1_ps(FragmentBatch::Opaque);
+  __m256 seen = _mm256_setzero_ps();
+  bool opaque = false;
+  int k = 0;
+  for (; k + 8 <= b.Count; k += 8)
+  {
+    const __m256i pix = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(b.Pixel + k));
+    const __m256i next = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(b.Pixel + k + 1));
+    // Lanes 0-6: pixel k + lane + 1 above pixel k + lane.
+    if ((_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpgt_epi32(next, pix))) & 0x7F) != 0x7F)
+    {
+      for (int m = k; m < k + 8; ++m)
+      {
+        opaque |= CompositeOne(b, m, rgba);
+      }
+      continue;
+    }
+    float* at[8];
+    for (int lane = 0; lane < 8; ++lane)
+    {
+      at[lane] = rgba + 4 * static_cast<size_t>(b.Pixel[k + lane]);
+    }
+    // The eight pixels, one vector a component.
+    const __m256 r0 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(at[0])), _mm_loadu_ps(at[4]), 1);
+    const __m256 r1 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(at[1])), _mm_loadu_ps(at[5]), 1);
+    const __m256 r2 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(at[2])), _mm_loadu_ps(at[6]), 1);
+    const __m256 r3 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(at[3])), _mm_loadu_ps(at[7]), 1);
+    const __m256 t0 = _mm256_unpacklo_ps(r0, r1), t1 = _mm256_unpackhi_ps(r0, r1);
+    const __m256 t2 = _mm256_unpacklo_ps(r2, r3), t3 = _mm256_unpackhi_ps(r2, r3);
+    const __m256 red = _mm256_shuffle_ps(t0, t2, 0x44), green = _mm256_shuffle_ps(t0, t2, 0xEE);
+    const __m256 blue = _mm256_shuffle_ps(t1, t3, 0x44), alpha = _mm256_shuffle_ps(t1, t3, 0xEE);
+    const __m256 remaining = _mm256_sub_ps(one, alpha);
+    const __m256 c[4] = { _mm256_fmadd_ps(remaining, _mm256_loadu_ps(b.Color[0] + k), red),
+      _mm256_fmadd_ps(remaining, _mm256_loadu_ps(b.Color[1] + k), green),
+      _mm256_fmadd_ps(remaining, _mm256_loadu_ps(b.Color[2] + k), blue),
+      _mm256_min_ps(_mm256_fmadd_ps(remaining, _mm256_loadu_ps(b.Color[3] + k), alpha), one) };
+    seen = _mm256_or_ps(seen, _mm256_cmp_ps(c[3], limit, _CMP_GE_OQ));
+    // And back, pixel by pixel.
+    const __m256 u0 = _mm256_unpacklo_ps(c[0], c[1]), u1 = _mm256_unpackhi_ps(c[0], c[1]);
+    const __m256 u2 = _mm256_unpacklo_ps(c[2], c[3]), u3 = _mm256_unpackhi_ps(c[2], c[3]);
+    const __m256 p04 = _mm256_shuffle_ps(u0, u2, 0x44), p15 = _mm256_shuffle_ps(u0, u2, 0xEE);
+    const __m256 p26 = _mm256_shuffle_ps(u1, u3, 0x44), p37 = _mm256_shuffle_ps(u1, u3, 0xEE);
+    _mm_storeu_ps(at[0], _mm256_castps256_ps128(p04));
+    _mm_storeu_ps(at[1], _mm256_castps256_ps128(p15));
+    _mm_storeu_ps(at[2], _mm256_castps256_ps128(p26));
+    _mm_storeu_ps(at[3], _mm256_castps256_ps128(p37));
+    _mm_storeu_ps(at[4], _mm256_extractf128_ps(p04, 1));
+    _mm_storeu_ps(at[5], _mm256_extractf128_ps(p15, 1));
+    _mm_storeu_ps(at[6], _mm256_extractf128_ps(p26, 1));
+    _mm_storeu_ps(at[7], _mm256_extractf128_ps(p37, 1));
+  }
+  for (; k < b.Count; ++k)
+  {
+    opaque |= CompositeOne(b, k, rgba);
+  }
+  return opaque || _mm256_movemask_ps(seen) != 0;
 }
 #endif
 
@@ -466,14 +549,14 @@ void FragmentBatch::Flush(const TransferFunction& tf, float* rgba)
   if (UsesAVX2())
   {
     IntegrateAVX2(tf, *this);
+    this->SawOpaque = CompositeAVX2(*this, rgba) || this->SawOpaque;
+    this->Count = 0;
+    return;
   }
-  else
 #endif
+  for (int k = 0; k < this->Count; ++k)
   {
-    for (int k = 0; k < this->Count; ++k)
-    {
-      IntegrateOne(tf, *this, k);
-    }
+    IntegrateOne(tf, *this, k);
   }
   bool opaque = false;
   for (int k = 0; k < this->Count; ++k)
