@@ -261,11 +261,15 @@ struct TileWorker
       for (int32_t item = first; item < last; item += 4)
       {
         // The items are in visibility order, scattered over the mesh's
-        // arrays: fetch ahead, the connectivity first, then the vertices.
+        // arrays: fetch ahead, the connectivity, box and gradient first,
+        // then the vertices and the scalar the set-up reads.
         for (int32_t ahead = item + 16; ahead < std::min(last, item + 20); ++ahead)
         {
-          __builtin_prefetch(&ctx.Mesh->Tets[4 * ctx.TileItems[ahead]]);
-          __builtin_prefetch(&ctx.PixelBox[4 * ctx.TileItems[ahead]]);
+          const int32_t t = ctx.TileItems[ahead];
+          __builtin_prefetch(&ctx.Mesh->Tets[4 * t]);
+          __builtin_prefetch(&ctx.PixelBox[4 * t]);
+          __builtin_prefetch(&ctx.Gradients[3 * t]);
+          __builtin_prefetch(&ctx.Clipped[t]);
         }
         for (int32_t ahead = item + 8; ahead < std::min(last, item + 12); ++ahead)
         {
@@ -275,6 +279,7 @@ struct TileWorker
             __builtin_prefetch(&ctx.Mesh->Points[3 * w[k]]);
             __builtin_prefetch(&ctx.Screen[2 * w[k]]);
           }
+          __builtin_prefetch(&ctx.Mesh->Scalars[ctx.Mesh->CellScalars ? ctx.TileItems[ahead] : w[0]]);
         }
         const int lanes = std::min<int32_t>(4, last - item);
         ItemSetup items[4];
