@@ -416,13 +416,8 @@ TETFLOW_AVX2 void IntegrateAVX2(const TransferFunction& tf, FragmentBatch& b)
   _mm_setcsr(csr);
 }
 
-// The composite of Flush, eight fragments at a time where their pixels are
-// distinct: a tetrahedron's fragments come in row order, so eight whose
-// pixel indices strictly increase are eight pixels (the others, where a
-// tetrahedron ends and the next begins, go one by one).  Both with fused
-// multiply-adds, so that a fragment's result does not depend on which way
-// it went (that is, on where its batch began).  Returns whether a pixel
-// became opaque.
+// Fragment k composited under its pixel with fused multiply-adds, as
+// CompositeAVX2's vectors do; whether the pixel became opaque.
 TETFLOW_AVX2 inline bool CompositeOne(const FragmentBatch& b, int k, float* rgba)
 {
   float* out = rgba + 4 * static_cast<size_t>(b.Pixel[k]);
@@ -434,6 +429,13 @@ TETFLOW_AVX2 inline bool CompositeOne(const FragmentBatch& b, int k, float* rgba
   return out[3] >= FragmentBatch::Opaque;
 }
 
+// The composite of Flush, eight fragments at a time where their pixels are
+// distinct: a tetrahedron's fragments come in row order, so eight whose
+// pixel indices strictly increase are eight pixels (the others, where a
+// tetrahedron ends and the next begins, go one by one).  Both ways with
+// fused multiply-adds, so that a fragment's result does not depend on
+// which way it went (that is, on where its batch began).  Returns whether
+// a pixel became opaque.
 TETFLOW_AVX2 bool CompositeAVX2(const FragmentBatch& b, float* rgba)
 {
   const __m256 one = _mm256_set1_ps(1.0f), limit = _mm256_set1_ps(FragmentBatch::Opaque);

@@ -88,7 +88,7 @@ int CandidatePixels(const ScanSetup& p, int width, ScanScratch& scratch)
       scratch.DJ[k] = static_cast<float>(dj);
       scratch.Pixel[k] = (p.Y0 + dj) * width + p.X0 + di;
     }
-    return area;
+    return std::max(0, area);
   }
   Segments seg;
   if (p.HasSilhouette)
@@ -222,7 +222,8 @@ TETFLOW_AVX2 inline void SilhouetteSegmentsAVX2(const ScanSetup& p, Segments& se
     _mm256_storeu_pd(seg.X + 4 * half, ux);
     _mm256_storeu_pd(seg.Y + 4 * half, uy);
     _mm256_storeu_pd(seg.Slope + 4 * half, slope);
-    _mm256_storeu_pd(seg.Other + 4 * half, _mm256_blendv_pd(_mm256_set1_pd(std::numeric_limits<double>::quiet_NaN()), vx, horizontal));
+    const __m256d none = _mm256_set1_pd(std::numeric_limits<double>::quiet_NaN());
+    _mm256_storeu_pd(seg.Other + 4 * half, _mm256_blendv_pd(none, vx, horizontal));
   }
   seg.Count = 6;
 }
@@ -249,7 +250,7 @@ TETFLOW_AVX2 int CandidatePixelsAVX2(const ScanSetup& p, int width, ScanScratch&
     const __m256i pixel = _mm256_add_epi32(_mm256_set1_epi32(p.Y0 * width + p.X0),
       _mm256_add_epi32(_mm256_mullo_epi32(_mm256_cvttps_epi32(dj), _mm256_set1_epi32(width)), _mm256_cvttps_epi32(di)));
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(scratch.Pixel.data()), pixel);
-    return area;
+    return std::max(0, area);
   }
   Segments seg;
   if (p.HasSilhouette)
@@ -311,7 +312,8 @@ TETFLOW_AVX2 int CandidatePixelsAVX2(const ScanSetup& p, int width, ScanScratch&
       {
         _mm256_storeu_ps(di + n, _mm256_add_ps(_mm256_set1_ps(static_cast<float>(i - p.X0)), laneOffsets));
         _mm256_storeu_ps(djs + n, dj);
-        _mm256_storeu_si256(reinterpret_cast<__m256i*>(pixels + n), _mm256_add_epi32(_mm256_set1_epi32(row + i), laneIndex));
+        _mm256_storeu_si256(
+          reinterpret_cast<__m256i*>(pixels + n), _mm256_add_epi32(_mm256_set1_epi32(row + i), laneIndex));
         n += std::min(8, left);
         if (left <= 8)
         {
