@@ -7,6 +7,7 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <limits>
 #include <climits>
 #include <functional>
 #include <thread>
@@ -20,7 +21,7 @@ namespace
 // with one count-trailing-zeros each.
 struct RankQueue
 {
-  std::vector<std::vector<uint64_t>>& Levels;  // [0]: one bit per rank
+  std::vector<std::vector<uint64_t>>& Levels;  // [0]: one bit per member
 
   void Reset(size_t n)
   {
@@ -45,7 +46,8 @@ struct RankQueue
       r >>= 6;
     }
   }
-  bool Pop(uint32_t& r)
+  /** The smallest member, if any. */
+  bool Peek(uint32_t& r) const
   {
     if (Levels.back()[0] == 0)
     {
@@ -57,15 +59,65 @@ struct RankQueue
       index = (index << 6) | static_cast<uint32_t>(__builtin_ctzll(Levels[l][index]));
     }
     r = index;
+    return true;
+  }
+  void Remove(uint32_t r)
+  {
     for (auto& level : Levels)
     {
-      uint64_t& word = level[index >> 6];
-      word &= ~(uint64_t(1) << (index & 63));
+      uint64_t& word = level[r >> 6];
+      word &= ~(uint64_t(1) << (r & 63));
       if (word != 0)
       {
         break;
       }
-      index >>= 6;
+      r >>= 6;
+    }
+  }
+};
+
+// Kahn's ready cells, nearest first to within a depth bucket: the keys'
+// range cut into up to 2^16 equal buckets, the non-empty ones in a
+// RankQueue, each bucket a stack linked through its cells' Link fields
+// (a cell is pushed once; its bucket, kept in Link until then, is read at
+// the push).  Any order that the relations allow is exact; depth decides
+// only where they say nothing (rays through an edge or a vertex, where no
+// face is crossed), and there a bucket's resolution is enough.  No sort of
+// the keys: the ranks cost a radix sort a frame.
+template <typename Cell>
+struct DepthQueue
+{
+  RankQueue Buckets;
+  std::vector<int32_t>& Head;
+  Cell* Cells;
+
+  void Reset(size_t buckets)
+  {
+    Buckets.Reset(buckets);
+    Head.assign(buckets, -1);
+  }
+  void Push(int32_t cell)
+  {
+    const uint32_t b = static_cast<uint32_t>(Cells[cell].Link);
+    if (Head[b] < 0)
+    {
+      Buckets.Push(b);
+    }
+    Cells[cell].Link = Head[b];
+    Head[b] = cell;
+  }
+  bool Pop(int32_t& cell)
+  {
+    uint32_t b;
+    if (!Buckets.Peek(b))
+    {
+      return false;
+    }
+    cell = Head[b];
+    Head[b] = Cells[cell].Link;
+    if (Head[b] < 0)
+    {
+      Buckets.Remove(b);
     }
     return true;
   }
@@ -132,10 +184,22 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
       }
     }
   });
+  // The depth keys (power distances) and their buckets for the ready queue.
+  vtkCircumsphereVisibilitySort::ComputeKeys(mesh, view, this->Keys);
+  float lowest = std::numeric_limits<float>::infinity(), highest = -lowest;
+  for (const float key : this->Keys)
+  {
+    lowest = std::min(lowest, key);
+    highest = std::max(highest, key);
+  }
+  const size_t buckets = static_cast<size_t>(std::min<vtkIdType>(65536, std::max<vtkIdType>(64, n)));
+  const double toBucket = highest > lowest ? static_cast<double>(buckets - 1) / (double(highest) - lowest) : 0.0;
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType t = begin; t < end; ++t)
     {
       KahnCell& cell = cells[t];
+      const double b = (this->Keys[t] - double(lowest)) * toBucket;  // (a NaN key: bucket 0)
+      cell.Link = b >= 0.0 ? static_cast<int32_t>(std::min<double>(b, static_cast<double>(buckets - 1))) : 0;
       int32_t front = 0;
       uint8_t behind = 0, inFront = 0;
       for (int k = 0; k < 4; ++k)
@@ -183,30 +247,19 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
     return std::make_pair(lo, hi);
   };
 
-  // Kahn's algorithm, the nearest ready cell (by power distance) first:
-  // where the relations leave the order open (rays through an edge or a
-  // vertex, where no face is crossed) depth decides.  The ready cells wait
-  // in a bitmap over their distance ranks: the nearest is found in four
-  // word lookups, as a binary heap would give it but without its O(log n)
-  // cache misses.
-  vtkCircumsphereVisibilitySort::ComputeKeys(mesh, view, this->Keys);
-  // (Ranks only break the relations' ties: the keys' top 22 bits do.)
-  tetflow::RadixSortByKey(this->Keys, this->ByKey, *this->RadixScratch, true);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      // Scattered writes, their lines fetched ahead.
-      __builtin_prefetch(&cells[this->ByKey[std::min(i + 32, end - 1)]], 1);
-      cells[this->ByKey[i]].Rank = static_cast<int32_t>(i);
-    }
-  });
-  RankQueue ready{ this->ReadyBits };
-  ready.Reset(static_cast<size_t>(n));
+  // Kahn's algorithm, the nearest ready cell (by power distance, to within
+  // a depth bucket) first: where the relations leave the order open (rays
+  // through an edge or a vertex, where no face is crossed) depth decides.
+  // The non-empty buckets are a bitmap: the nearest is found in three word
+  // lookups, as a binary heap would give it but without its O(log n) cache
+  // misses.
+  DepthQueue<KahnCell> ready{ RankQueue{ this->ReadyBits }, this->ReadyHead, cells };
+  ready.Reset(buckets);
   for (vtkIdType t = 0; t < n; ++t)
   {
     if (cells[t].InDegree == 0)
     {
-      ready.Push(cells[t].Rank);
+      ready.Push(static_cast<int32_t>(t));
     }
   }
   frontToBack.clear();
@@ -224,10 +277,9 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
   while (static_cast<vtkIdType>(frontToBack.size()) < n)
   {
     int32_t t = -1;
-    uint32_t rank;
-    while (ready.Pop(rank))
+    int32_t c;
+    while (ready.Pop(c))
     {
-      const int32_t c = this->ByKey[rank];
       if (!(cells[c].Flags & Done))
       {
         t = c;
@@ -243,8 +295,11 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
       // broken.
       if (!haveVisit)
       {
+        // The cells by depth, for the nearest waiting one (the keys' top
+        // 22 bits are enough for that).
         haveVisit = true;
         this->Visit.assign(n, 0);
+        tetflow::RadixSortByKey(this->Keys, this->ByKey, *this->RadixScratch, true);
       }
       while (cells[this->ByKey[cursor]].Flags & Done)
       {
@@ -314,7 +369,7 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
         KahnCell& u = cells[cell.Neighbor[k]];
         if (--u.InDegree == 0 && !(u.Flags & Done))
         {
-          ready.Push(u.Rank);
+          ready.Push(cell.Neighbor[k]);
           // u is emitted soon (it is just behind t): fetch its neighbours.
           for (int m = 0; m < 4; ++m)
           {
@@ -331,7 +386,7 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
         KahnCell& u = cells[e->second];
         if (--u.InDegree == 0 && !(u.Flags & Done))
         {
-          ready.Push(u.Rank);
+          ready.Push(e->second);
         }
       }
     }
@@ -344,7 +399,8 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
 
 size_t vtkTopologicalVisibilitySort::MemoryBytes() const
 {
-  size_t bytes = this->Superclass::MemoryBytes() + tetflow::VectorBytes(this->KahnCells, this->Side, this->Keys, this->ByKey, this->Visit, this->ExtraByFirst, this->ExtraBySecond);
+  size_t bytes = this->Superclass::MemoryBytes() + tetflow::VectorBytes(this->KahnCells, this->Side, this->Keys,
+    this->ByKey, this->Visit, this->ExtraByFirst, this->ExtraBySecond, this->ReadyHead);
   for (const auto& level : this->ReadyBits)
   {
     bytes += tetflow::VectorBytes(level);

@@ -16,15 +16,17 @@
  * XMPVO of Cook et al., sampled at the pixels) and passes them with
  * SetRayConstraints().  With them the order is exact for every pixel.
  * Among the cells that are ready, the one nearest by the power distance of
- * its circumscribing sphere goes first (a priority queue).
+ * its circumscribing sphere goes first, to within one of 2^16 depth buckets
+ * (a bucketed priority queue: no sort of the keys a frame).
  *
  * Cycles (possible in non-Delaunay meshes for some views) are detected:
  * when no cell is ready but cells remain, a cycle is found by walking back
  * from the nearest waiting cell through the cells in front of it, and the
  * cycle's nearest cell is forced out (only a relation inside the cycle is
  * broken; a true cycle has no exact cell order).  NumberOfCycleBreaks
- * counts how often.
- * O(n log n) per frame.
+ * counts how often (the nearest waiting cell comes from a radix sort of
+ * the keys, made once a frame where a cycle is met).
+ * O(n) per frame, plus O(log n) a ray constraint.
  */
 
 #ifndef vtkTopologicalVisibilitySort_h
@@ -59,7 +61,7 @@ private:
   {
     int32_t Neighbor[4];
     int32_t InDegree;
-    int32_t Rank;     // position in ByKey
+    int32_t Link;     // its depth bucket until ready, then the next ready cell of the bucket
     uint8_t Behind;   // bit k: neighbour k is behind; bit 4 + k: it is in front
     uint8_t Flags;    // Done, HasNext, HasPrev
   };
@@ -74,7 +76,8 @@ private:
   std::vector<float> Keys;
   std::vector<int32_t> ByKey;
   std::vector<int32_t> Visit;
-  std::vector<std::vector<uint64_t>> ReadyBits;  // Kahn's ready cells: a bitmap over ranks, by level
+  std::vector<std::vector<uint64_t>> ReadyBits;  // Kahn's non-empty depth buckets: a bitmap, by level
+  std::vector<int32_t> ReadyHead;                // per depth bucket, its last ready cell (-1: none)
   // The ray constraints by their first and by their second cell (few: no
   // per-cell offsets, a binary search for the cells flagged).
   std::vector<std::pair<int32_t, int32_t>> ExtraByFirst, ExtraBySecond;
