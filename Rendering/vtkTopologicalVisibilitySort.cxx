@@ -7,9 +7,9 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
-#include <limits>
 #include <climits>
 #include <functional>
+#include <limits>
 #include <thread>
 
 vtkStandardNewMacro(vtkTopologicalVisibilitySort);
