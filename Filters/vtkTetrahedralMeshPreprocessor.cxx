@@ -7,6 +7,7 @@
 #include "vtkDataSetTriangleFilter.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
+#include "vtkIntArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
@@ -418,9 +419,25 @@ int vtkTetrahedralMeshPreprocessor::RequestData(
     }
   }
 
+  // 32-bit offsets and connectivity when the ids fit (20 bytes a
+  // tetrahedron, not 40: this copy is held as long as the renderer is).
   vtkNew<vtkCellArray> cells;
+  if (4 * static_cast<vtkIdType>(kept.size()) <= VTK_INT_MAX && outPoints->GetNumberOfPoints() <= VTK_INT_MAX)
+  {
+    cells->Use32BitStorage();
+  }
   cells->AllocateExact(static_cast<vtkIdType>(kept.size()), 4 * static_cast<vtkIdType>(kept.size()));
-  vtkNew<vtkIdTypeArray> keptIds;
+  // (The ids in 32 bits where the input's cells allow: 4 bytes a
+  // tetrahedron fewer.)
+  vtkSmartPointer<vtkDataArray> keptIds;
+  if (input->GetNumberOfCells() <= VTK_INT_MAX)
+  {
+    keptIds = vtkSmartPointer<vtkIntArray>::New();
+  }
+  else
+  {
+    keptIds = vtkSmartPointer<vtkIdTypeArray>::New();
+  }
   keptIds->SetName("vtkOriginalCellIds");
   keptIds->SetNumberOfTuples(static_cast<vtkIdType>(kept.size()));
   vtkNew<vtkFloatArray> keptCellScalars;
@@ -432,7 +449,7 @@ int vtkTetrahedralMeshPreprocessor::RequestData(
   for (size_t i = 0; i < kept.size(); ++i)
   {
     cells->InsertNextCell(4, kept[i].V.data());
-    keptIds->SetValue(static_cast<vtkIdType>(i), kept[i].Id);
+    keptIds->SetTuple1(static_cast<vtkIdType>(i), static_cast<double>(kept[i].Id));
     if (this->CellScalars)
     {
       keptCellScalars->SetValue(static_cast<vtkIdType>(i), kept[i].Scalar);

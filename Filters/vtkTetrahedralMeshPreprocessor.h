@@ -28,7 +28,8 @@
  * Input: any vtkDataSet with 3D cells.  2D, 1D and 0D cells are ignored.
  * Output: vtkUnstructuredGrid with only VTK_TETRA cells, the points they use
  * (all the input's where none is left out, in the input's order), and the
- * cell array "vtkOriginalCellIds".  The counts are available through
+ * cell array "vtkOriginalCellIds" (each tetrahedron's input cell; int, or
+ * vtkIdType for inputs of more than 2^31 cells).  The counts are available through
  * the Get methods after Update().
  *
  * A dataset without 3D cells, without points, or without a usable scalar

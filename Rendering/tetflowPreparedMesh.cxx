@@ -145,7 +145,7 @@ bool PreparedMesh::Build(vtkDataSet* input, vtkDataArray* scalars, std::string& 
       std::swap(v[1], v[2]);
     }
     this->Tets.insert(this->Tets.end(), v, v + 4);
-    this->CellIds.push_back(c);
+    this->CellIds.push_back(static_cast<int32_t>(c));
   }
   this->NumberOfTets = static_cast<vtkIdType>(this->CellIds.size());
   input->GetBounds(this->Bounds);
@@ -287,7 +287,7 @@ void PreparedMesh::SpatialOrder(std::vector<int32_t>& newPoint)
   });
   vtkSMPTools::Sort(keys.begin(), keys.end());
   std::vector<int32_t> tets(4 * n);
-  std::vector<vtkIdType> cellIds(n);
+  std::vector<int32_t> cellIds(n);
   newPoint.assign(np, -1);
   int32_t next = 0;
   for (vtkIdType t = 0; t < n; ++t)

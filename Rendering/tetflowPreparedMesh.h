@@ -35,7 +35,7 @@ struct PreparedMesh
   vtkIdType NumberOfTets = 0;
   std::vector<double> Points;       // 3 per point
   std::vector<int32_t> Tets;        // 4 per tetrahedron
-  std::vector<vtkIdType> CellIds;   // tetrahedron -> cell id of the dataset it came from
+  std::vector<int32_t> CellIds;     // tetrahedron -> cell id of the dataset it came from (< 2^29)
   std::vector<float> Scalars;       // per point, or per tetrahedron when CellScalars
   bool CellScalars = false;
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 };

@@ -64,7 +64,7 @@ struct TileContext
   const float* Gradients;  // 3 per tet
   const RayFrame* Frame;
   const double* Screen;
-  const int32_t* PixelBox;
+  const int16_t* PixelBox;
   const uint8_t* Clipped;
   const int32_t* TileStart;
   const int32_t* TileItems;
@@ -287,9 +287,9 @@ struct TileWorker
         {
           // (A short last group repeats its last item.)
           const int32_t tet = ctx.TileItems[item + std::min(lane, lanes - 1)];
-          const int32_t* box = &ctx.PixelBox[4 * tet];
-          items[lane] = { tet, std::max(x0, box[0]), std::max(y0, box[1]), std::min(x1, box[2]),
-            std::min(y1, box[3]) };
+          const int16_t* box = &ctx.PixelBox[4 * tet];
+          items[lane] = { tet, std::max<int>(x0, box[0]), std::max<int>(y0, box[1]), std::min<int>(x1, box[2]),
+            std::min<int>(y1, box[3]) };
         }
         alignas(32) double planes[4 * PlaneValues];
         int valid = 0, exact = 0, stride = 4;
@@ -549,6 +549,11 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
     error = "invalid image size, camera or sort";
     return false;
   }
+  if (width > MaxImageSide || height > MaxImageSide)
+  {
+    error = "the image is wider or taller than " + std::to_string(MaxImageSide) + " pixels";
+    return false;
+  }
   stats.SortName = sort->GetClassName();
   const size_t npix = static_cast<size_t>(width) * height;
   std::fill(rgba, rgba + 4 * npix, 0.0f);
@@ -746,7 +751,7 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
     for (vtkIdType t = b; t < e; ++t)
     {
       const int32_t* v = &mesh.Tets[4 * t];
-      int32_t* box = &this->PixelBox[4 * t];
+      int16_t* box = &this->PixelBox[4 * t];
       box[0] = -1;
       int behindNear = 0, beyondFar = 0;
       for (int k = 0; k < 4; ++k)
@@ -824,10 +829,10 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
       {
         continue;
       }
-      box[0] = static_cast<int32_t>(std::max(0.0, x0));
-      box[1] = static_cast<int32_t>(std::max(0.0, y0));
-      box[2] = static_cast<int32_t>(std::min<double>(width - 1, x1));
-      box[3] = static_cast<int32_t>(std::min<double>(height - 1, y1));
+      box[0] = static_cast<int16_t>(std::max(0.0, x0));
+      box[1] = static_cast<int16_t>(std::max(0.0, y0));
+      box[2] = static_cast<int16_t>(std::min<double>(width - 1, x1));
+      box[3] = static_cast<int16_t>(std::min<double>(height - 1, y1));
       if (behindNear > 0)
       {
         ++tally.ClassCounts[0];
@@ -906,14 +911,14 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
       {
         // The boxes are read in visibility order, scattered: fetch ahead.
         __builtin_prefetch(&this->PixelBox[4 * this->Order[std::min(i + 32, end - 1)]]);
-        const int32_t* b = &this->PixelBox[4 * this->Order[i]];
+        const int16_t* b = &this->PixelBox[4 * this->Order[i]];
         if (b[0] < 0)
         {
           continue;
         }
         ++renderedIn[c];
-        cover = { { std::min(cover[0], b[0]), std::min(cover[1], b[1]), std::max(cover[2], b[2]),
-          std::max(cover[3], b[3]) } };
+        cover = { { std::min<int>(cover[0], b[0]), std::min<int>(cover[1], b[1]), std::max<int>(cover[2], b[2]),
+          std::max<int>(cover[3], b[3]) } };
         for (int y = b[1] / ts; y <= b[3] / ts; ++y)
         {
           for (int x = b[0] / ts; x <= b[2] / ts; ++x)
@@ -963,7 +968,7 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
       {
         __builtin_prefetch(&this->PixelBox[4 * this->Order[std::min(i + 32, end - 1)]]);
         const int32_t t = this->Order[i];
-        const int32_t* b = &this->PixelBox[4 * t];
+        const int16_t* b = &this->PixelBox[4 * t];
         if (b[0] < 0)
         {
           continue;

@@ -69,6 +69,8 @@ public:
     float* rgba, FrameStatistics& stats, std::string& error, const double* clipBox = nullptr);
 
   int TileSize = 64;
+  /** The widest and tallest image (the pixel boxes are 16-bit). */
+  static constexpr int MaxImageSide = 32767;
   /** Bytes held by the per-frame buffers (kept between frames). */
   size_t MemoryBytes() const;
   /** Called on the calling thread between stages, with the fraction done. */
@@ -86,7 +88,7 @@ private:
   std::vector<float> NearClip;  // z + w in clip space (>= 0: in front of the near plane)
   std::vector<float> FarClip;   // w - z
   std::vector<int32_t> Order;
-  std::vector<int32_t> PixelBox;  // 4 per tet: x0, y0, x1, y1, inclusive (x0 < 0: culled)
+  std::vector<int16_t> PixelBox;  // 4 per tet: x0, y0, x1, y1, inclusive (x0 < 0: culled)
   std::vector<uint8_t> Clipped;
   std::vector<int32_t> TileStart, TileItems;
   std::vector<int64_t> ChunkCount;  // binning: per chunk of the order and tile
