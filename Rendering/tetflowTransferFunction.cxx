@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <set>
 
@@ -37,30 +38,107 @@ struct Sampler
     out[2] = static_cast<float>(rgb[2]);
     out[3] = static_cast<float>(std::max(0.0, opacity) / this->UnitDistance);
   }
+  /** The same at n >= 2 points evenly from s0 to s1, 4 floats each: one
+   *  call of VTK's table functions (a CIEDE2000 map builds its path once a
+   *  call, which a call per point would repeat). */
+  void Table(double s0, double s1, int n, float* out) const
+  {
+    std::vector<double> rgb(3 * n, 1.0), opacity(n, 1.0);
+    if (this->Color)
+    {
+      this->Color->GetTable(s0, s1, n, rgb.data());
+    }
+    else if (this->Gray)
+    {
+      this->Gray->GetTable(s0, s1, n, rgb.data(), 3);
+      for (int k = 0; k < n; ++k)
+      {
+        rgb[3 * k + 1] = rgb[3 * k + 2] = rgb[3 * k];
+      }
+    }
+    if (this->Opacity)
+    {
+      this->Opacity->GetTable(s0, s1, n, opacity.data());
+    }
+    for (int k = 0; k < n; ++k)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        out[4 * k + c] = static_cast<float>(rgb[3 * k + c]);
+      }
+      out[4 * k + 3] = static_cast<float>(std::max(0.0, opacity[k]) / this->UnitDistance);
+    }
+  }
 };
 
-// Recursively splits [x0, x1] until the chord is within tol of the function
-// at the midpoint (only used where VTK's interpolation is not linear).
-void Refine(const Sampler& f, double x0, const float v0[4], double x1, const float v1[4],
-  double tol, int depth, std::vector<double>& xs)
+// x0 and the nodes inside (x0, x1), with their values, of a piecewise-
+// linear curve within tol of VTK's function there (colour absolutely,
+// attenuation relative to its size) at every point of a grid of 4096
+// steps, where VTK's interpolation is not linear: each chord made as long
+// as the tolerance allows (doubling, then bisecting its end; only chords
+// checked at every grid point they span are taken).  Halving intervals
+// until the chord holds at the midpoint instead spends nodes where the
+// error is a fraction of the tolerance (Cool to Warm: 144 nodes against
+// 100, each crossed node a step of the integral's walk) and trusts the
+// midpoint alone.
+void AddNodesWithin(const Sampler& f, double x0, double x1, double tol, std::vector<double>& xs,
+  std::vector<float>& values)
 {
-  const double xm = 0.5 * (x0 + x1);
-  float vm[4];
-  f(xm, vm);
-  double err = 0.0;
-  for (int c = 0; c < 3; ++c)
+  constexpr int Steps = 4096;
+  std::vector<float> v(4 * (Steps + 1));
+  f.Table(x0, x1, Steps + 1, v.data());
+  xs.push_back(x0);
+  values.insert(values.end(), v.begin(), v.begin() + 4);
+  // Whether the chord from grid point a to grid point b is within tol.
+  auto within = [&](int a, int b) {
+    const float* va = &v[4 * a];
+    const float* vb = &v[4 * b];
+    for (int k = a + 1; k < b; ++k)
+    {
+      const double w = double(k - a) / (b - a);
+      const float* vk = &v[4 * k];
+      for (int c = 0; c < 3; ++c)
+      {
+        if (std::fabs(va[c] + w * (vb[c] - va[c]) - vk[c]) > tol)
+        {
+          return false;
+        }
+      }
+      const double scale = std::max({ 1e-30, std::fabs(double(va[3])), std::fabs(double(vb[3])), std::fabs(double(vk[3])) });
+      if (std::fabs(va[3] + w * (vb[3] - va[3]) - vk[3]) > tol * scale)
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  int a = 0;
+  while (a < Steps)
   {
-    err = std::max(err, std::fabs(0.5 * (v0[c] + v1[c]) - vm[c]));
+    int good = a + 1, step = 1;
+    while (good < Steps && within(a, std::min(Steps, a + 2 * step)))
+    {
+      step *= 2;
+      good = std::min(Steps, a + step);
+    }
+    int bad = std::min(Steps, a + 2 * step);
+    if (good < Steps && bad > good)
+    {
+      while (bad - good > 1)
+      {
+        const int mid = (good + bad) / 2;
+        (within(a, mid) ? good : bad) = mid;
+      }
+    }
+    if (good < Steps)
+    {
+      // Its value from the table, as checked (and a CIEDE2000 map's
+      // GetColor costs a path search a call).
+      xs.push_back(x0 + (x1 - x0) * good / Steps);
+      values.insert(values.end(), &v[4 * good], &v[4 * good] + 4);
+    }
+    a = good;
   }
-  const double scale = std::max({ 1e-30, std::fabs(double(v0[3])), std::fabs(double(v1[3])), std::fabs(double(vm[3])) });
-  err = std::max(err, std::fabs(0.5 * (v0[3] + v1[3]) - vm[3]) / scale);
-  if (depth <= 0 || err <= tol)
-  {
-    return;
-  }
-  Refine(f, x0, v0, xm, vm, tol, depth - 1, xs);
-  xs.push_back(xm);
-  Refine(f, xm, vm, x1, v1, tol, depth - 1, xs);
 }
 
 bool IsLinearBetweenNodes(vtkPiecewiseFunction* pf)
@@ -85,7 +163,23 @@ void TransferFunction::Build(vtkVolumeProperty* property, const double range[2])
   f.UnitDistance = std::max(1e-30, property->GetScalarOpacityUnitDistance(0));
   bool linear = IsLinearBetweenNodes(f.Opacity);
   std::set<double> nodes = { range[0], range[1] };
-  double node[6];
+  // VTK's nodes, and where a node's midpoint or sharpness shapes the curve
+  // to the next node, the midpoint too: the two halves of VTK's curve meet
+  // there with a kink, which a node must carry.  `shape`: where the node's
+  // (midpoint, sharpness) sit in GetNodeValue's output.
+  double node[6], next[6];
+  auto addNodes = [&](int size, const std::function<void(int, double*)>& get, int shape) {
+    for (int i = 0; i < size; ++i)
+    {
+      get(i, node);
+      nodes.insert(node[0]);
+      if (i + 1 < size && (node[shape] != 0.5 || node[shape + 1] != 0.0))
+      {
+        get(i + 1, next);
+        nodes.insert(node[0] + node[shape] * (next[0] - node[0]));
+      }
+    }
+  };
   if (property->GetColorChannels(0) == 3)
   {
     f.Color = property->GetRGBTransferFunction(0);
@@ -93,25 +187,17 @@ void TransferFunction::Build(vtkVolumeProperty* property, const double range[2])
     for (int i = 0; i < f.Color->GetSize(); ++i)
     {
       f.Color->GetNodeValue(i, node);
-      nodes.insert(node[0]);
       linear = linear && node[4] == 0.5 && node[5] == 0.0;
     }
+    addNodes(f.Color->GetSize(), [&](int i, double* v) { f.Color->GetNodeValue(i, v); }, 4);
   }
   else
   {
     f.Gray = property->GetGrayTransferFunction(0);
     linear = linear && IsLinearBetweenNodes(f.Gray);
-    for (int i = 0; i < f.Gray->GetSize(); ++i)
-    {
-      f.Gray->GetNodeValue(i, node);
-      nodes.insert(node[0]);
-    }
+    addNodes(f.Gray->GetSize(), [&](int i, double* v) { f.Gray->GetNodeValue(i, v); }, 2);
   }
-  for (int i = 0; i < f.Opacity->GetSize(); ++i)
-  {
-    f.Opacity->GetNodeValue(i, node);
-    nodes.insert(node[0]);
-  }
+  addNodes(f.Opacity->GetSize(), [&](int i, double* v) { f.Opacity->GetNodeValue(i, v); }, 2);
 
   std::vector<double> base(nodes.begin(), nodes.end());
   this->X.clear();
@@ -119,22 +205,22 @@ void TransferFunction::Build(vtkVolumeProperty* property, const double range[2])
   std::vector<double> xs;
   for (size_t i = 0; i < base.size(); ++i)
   {
-    xs.push_back(base[i]);
     if (!linear && i + 1 < base.size())
     {
-      float v0[4], v1[4];
-      f(base[i], v0);
-      f(base[i + 1], v1);
-      Refine(f, base[i], v0, base[i + 1], v1, 1e-4, 10, xs);
+      AddNodesWithin(f, base[i], base[i + 1], 1e-4, xs, this->RGBT);
+    }
+    else
+    {
+      xs.push_back(base[i]);
+      this->RGBT.resize(this->RGBT.size() + 4);
+      f(base[i], &this->RGBT[this->RGBT.size() - 4]);
     }
   }
   this->X = xs;
   const size_t n = xs.size();
-  this->RGBT.resize(4 * n);
   this->AllZeroAttenuation = true;
   for (size_t i = 0; i < n; ++i)
   {
-    f(xs[i], &this->RGBT[4 * i]);
     this->AllZeroAttenuation = this->AllZeroAttenuation && this->RGBT[4 * i + 3] <= 0.0f;
   }
   this->Slope.assign(4 * n, 0.0f);

@@ -76,3 +76,9 @@ add_executable(TestFragmentBatch Cxx/TestFragmentBatch.cxx)
 target_include_directories(TestFragmentBatch PRIVATE "${CMAKE_SOURCE_DIR}/Rendering")
 target_link_libraries(TestFragmentBatch PRIVATE TetFlow::Rendering VTK::RenderingCore)
 add_test(NAME Cxx.FragmentBatch COMMAND TestFragmentBatch)
+
+# C++ unit test of the piecewise-linear transfer function against VTK's.
+add_executable(TestTransferFunction Cxx/TestTransferFunction.cxx)
+target_include_directories(TestTransferFunction PRIVATE "${CMAKE_SOURCE_DIR}/Rendering")
+target_link_libraries(TestTransferFunction PRIVATE TetFlow::Rendering VTK::RenderingCore)
+add_test(NAME Cxx.TransferFunction COMMAND TestTransferFunction)

@@ -31,7 +31,7 @@ struct Case
   vtkNew<vtkVolumeProperty> Property;
 };
 
-// ParaView's Cool to Warm (diverging: refined into ~140 nodes) with an
+// ParaView's Cool to Warm (diverging: refined into 100 nodes) with an
 // opacity ramp, as the command line's default.
 void CoolToWarm(vtkVolumeProperty* p, double lo, double hi, double unit)
 {
