@@ -73,45 +73,41 @@ struct TileContext
 };
 
 // Shirley-Tuchman classification (steps III-IV) of the projections q of the
-// four vertices: 1, 3 or 4 when one vertex (the thick vertex) projects
-// inside or onto the triangle of the other three (3, 2 or 1 non-degenerate
-// triangles fan from it), 2 when the silhouette is a quadrilateral whose
-// diagonals cross at the thick vertex (4 triangles), 0 when the projection
-// has no area.  The scan conversion itself needs no triangles
+// four vertices, from the signed areas of the four faces' projections,
+// oriented alike (as the faces of a closed surface, they sum to zero):
+// three of one sign and one of the other, a vertex projects inside the
+// triangle of the other three (class 1: 3 triangles fan from it); two and
+// two, the silhouette is a quadrilateral whose diagonals cross (class 2: 4
+// triangles); one face edge-on, a vertex projects onto an edge (class 3: 2
+// triangles); two, onto a vertex (class 4: 1 triangle); 0 when the
+// projection has no area.  The scan conversion itself needs no triangles
 // (tetflowScanConversion.h): it covers the same pixels, the union of the
 // triangles, and integrates what their thick-vertex interpolation
 // approximates; the classes and triangle counts are the frame's statistics
 // and the performance model's input.
 int ProjectionClass(const Vec2 q[4])
 {
-  for (int i = 0; i < 4; ++i)
+  const double area[4] = { Orient(q[1], q[2], q[3]), -Orient(q[0], q[2], q[3]), Orient(q[0], q[1], q[3]),
+    -Orient(q[0], q[1], q[2]) };
+  int positive = 0, negative = 0;
+  for (const double a : area)
   {
-    const int j = (i + 1) % 4, k = (i + 2) % 4, l = (i + 3) % 4;
-    const double A = Orient(q[j], q[k], q[l]);
-    if (A == 0.0)
-    {
-      continue;
-    }
-    const double s1 = Orient(q[j], q[k], q[i]) * A;
-    const double s2 = Orient(q[k], q[l], q[i]) * A;
-    const double s3 = Orient(q[l], q[j], q[i]) * A;
-    if (s1 >= 0.0 && s2 >= 0.0 && s3 >= 0.0)
-    {
-      const int nonzero = (s1 > 0.0) + (s2 > 0.0) + (s3 > 0.0);
-      return nonzero == 3 ? 1 : (nonzero == 2 ? 3 : 4);
-    }
+    positive += a > 0.0;
+    negative += a < 0.0;
   }
-  static const int pairs[3][4] = { { 0, 1, 2, 3 }, { 0, 2, 1, 3 }, { 0, 3, 1, 2 } };
-  for (const auto& pr : pairs)
+  if (positive == 0 || negative == 0)
   {
-    const double oc = Orient(q[pr[0]], q[pr[1]], q[pr[2]]), od = Orient(q[pr[0]], q[pr[1]], q[pr[3]]);
-    const double oa = Orient(q[pr[2]], q[pr[3]], q[pr[0]]), ob = Orient(q[pr[2]], q[pr[3]], q[pr[1]]);
-    if (oc * od < 0.0 && oa * ob < 0.0)
-    {
-      return 2;
-    }
+    return 0;
   }
-  return 0;
+  switch (4 - positive - negative)
+  {
+    case 0:
+      return positive == 2 ? 2 : 1;
+    case 1:
+      return 3;
+    default:
+      return 4;
+  }
 }
 
 // An item of a tile: a tetrahedron and its pixel rectangle within the tile.
