@@ -439,7 +439,7 @@ size_t PreparedMesh::MemoryBytes() const
 {
   std::lock_guard<std::mutex> guard(this->Lock);
   return VectorBytes(this->Points, this->Tets, this->CellIds, this->Scalars, this->SphereCache,
-    this->CentroidCache, this->GradientCache, this->NeighborCache, this->NeighborFaceCache, this->BoundaryFaceCache);
+    this->CentroidCache, this->GradientCache, this->NeighborCache, this->NeighborFaceCache, this->BoundaryFaceCache, this->GapFaceCache);
 }
 
 const std::vector<int32_t>& PreparedMesh::Neighbors() const
@@ -521,6 +521,44 @@ const std::vector<int32_t>& PreparedMesh::Neighbors() const
     }
   }
   this->BoundaryFaceCache.shrink_to_fit();
+  // The boundary faces a gap can begin or end at: not those in a plane of
+  // the points' bounding box.  Such a plane supports the convex hull, so a
+  // face in it is on the hull's boundary, which a line crosses at most
+  // twice: a ray enters the mesh there first or leaves it last, never
+  // leaves and re-enters (exact: coordinates compared, not computed).
+  double lo[3] = { INFINITY, INFINITY, INFINITY }, hi[3] = { -INFINITY, -INFINITY, -INFINITY };
+  for (vtkIdType i = 0; i < this->NumberOfPoints; ++i)
+  {
+    for (int d = 0; d < 3; ++d)
+    {
+      lo[d] = std::min(lo[d], this->Points[3 * i + d]);
+      hi[d] = std::max(hi[d], this->Points[3 * i + d]);
+    }
+  }
+  this->GapFaceCache.clear();
+  for (const int32_t f : this->BoundaryFaceCache)
+  {
+    const int32_t* v = &this->Tets[4 * (f / 4)];
+    const int k = f % 4;
+    bool onBox = false;
+    for (int d = 0; d < 3 && !onBox; ++d)
+    {
+      for (const double plane : { lo[d], hi[d] })
+      {
+        bool all = true;
+        for (int m = 1; m < 4; ++m)
+        {
+          all = all && this->Points[3 * v[(k + m) % 4] + d] == plane;
+        }
+        onBox = onBox || all;
+      }
+    }
+    if (!onBox)
+    {
+      this->GapFaceCache.push_back(f);
+    }
+  }
+  this->GapFaceCache.shrink_to_fit();
   return this->NeighborCache;
 }
 
@@ -529,6 +567,13 @@ const std::vector<int32_t>& PreparedMesh::BoundaryFaces() const
   this->Neighbors();
   std::lock_guard<std::mutex> guard(this->Lock);
   return this->BoundaryFaceCache;
+}
+
+const std::vector<int32_t>& PreparedMesh::GapFaces() const
+{
+  this->Neighbors();
+  std::lock_guard<std::mutex> guard(this->Lock);
+  return this->GapFaceCache;
 }
 
 const std::vector<uint8_t>& PreparedMesh::NeighborFaces() const

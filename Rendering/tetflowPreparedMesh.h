@@ -63,6 +63,10 @@ struct PreparedMesh
   /** The faces without a neighbour, each as 4 * tet + the opposite vertex,
    *  in increasing order. */
   const std::vector<int32_t>& BoundaryFaces() const;
+  /** The boundary faces where a ray can leave the mesh and enter it again
+   *  (the gaps of a non-convex mesh): all but those in a plane of the
+   *  bounding box, which are on the convex hull.  Same form, in order. */
+  const std::vector<int32_t>& GapFaces() const;
   /** Interior faces whose opposite vertex lies inside or on the other tet's
    *  circumsphere, by exact predicates (vtkDelaunayCheck): zero when the
    *  circumscribing-sphere order is exact. */
@@ -80,6 +84,7 @@ private:
   mutable std::vector<int32_t> NeighborCache;
   mutable std::vector<uint8_t> NeighborFaceCache;
   mutable std::vector<int32_t> BoundaryFaceCache;
+  mutable std::vector<int32_t> GapFaceCache;
   mutable vtkIdType ViolationCache = -1;
 };
 

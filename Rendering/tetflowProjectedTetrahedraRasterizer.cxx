@@ -368,6 +368,9 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
   // covers, the ray meets it at t, entering or leaving the mesh.  Sorted
   // by (pixel, t), a face left followed by a face entered is a gap in the
   // mesh along that ray: the cell left must come before the cell entered.
+  // Faces on the convex hull (found: in a plane of the bounding box) are
+  // left out: a ray meets them first or last, so they begin or end no gap
+  // (the outer walls of a channel or a box-shaped domain: most hits).
   const RayFrame& rf = *static_cast<const RayFrame*>(frame);
   struct Hit
   {
@@ -375,7 +378,7 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
     float T;
     int32_t Tet;  // >= 0 entering, -(tet + 1) leaving
   };
-  const std::vector<int32_t>& boundary = mesh.BoundaryFaces();
+  const std::vector<int32_t>& boundary = mesh.GapFaces();
   vtkSMPThreadLocal<std::vector<Hit>> local;
   vtkSMPTools::For(0, static_cast<vtkIdType>(boundary.size()), [&](vtkIdType begin, vtkIdType end) {
     std::vector<Hit>& hits = local.Local();
