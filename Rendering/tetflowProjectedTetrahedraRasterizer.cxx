@@ -848,7 +848,60 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
       tally.Triangles += trianglesOfClass[cls];
     }
   };
-  // Step II: visibility sort.
+  // The tiles, and each tetrahedron's (its box's) in them.
+  const int ts = std::max(4, this->TileSize);
+  const int tilesX = (width + ts - 1) / ts, tilesY = (height + ts - 1) / ts;
+  const int ntiles = tilesX * tilesY;
+  auto forTilesOf = [ts, tilesX](const int16_t* box, auto&& visit) {
+    for (int y = box[1] / ts; y <= box[3] / ts; ++y)
+    {
+      for (int x = box[0] / ts; x <= box[2] / ts; ++x)
+      {
+        visit(y * tilesX + x);
+      }
+    }
+  };
+  // Each tile's entries start where the tiles before it end: a prefix sum
+  // of the counts (which do not depend on the order).  False if they do
+  // not fit the 32-bit lists.
+  auto tileStarts = [&](const int64_t* count) {
+    this->TileStart.assign(ntiles + 1, 0);
+    int64_t sum = 0;
+    for (int tile = 0; tile < ntiles; ++tile)
+    {
+      this->TileStart[tile] = static_cast<int32_t>(std::min<int64_t>(sum, std::numeric_limits<int32_t>::max()));
+      sum += count[tile];
+    }
+    if (sum > std::numeric_limits<int32_t>::max() - 1)
+    {
+      return false;
+    }
+    this->TileStart[ntiles] = static_cast<int32_t>(sum);
+    this->TileItems.resize(sum);
+    return true;
+  };
+  // Appends the order's entries [begin, end) to their tiles' lists, each
+  // tile's next free slot in fill: in the visibility order within a tile
+  // when the entries come in order.
+  auto binEntries = [&](vtkIdType begin, vtkIdType end, int64_t* fill) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      // The boxes are read in visibility order, scattered: fetch ahead.
+      __builtin_prefetch(&this->PixelBox[4 * this->Order[std::min(i + 32, end - 1)]]);
+      const int32_t t = this->Order[i];
+      const int16_t* box = &this->PixelBox[4 * t];
+      if (box[0] >= 0)
+      {
+        forTilesOf(box, [&](int tile) { this->TileItems[fill[tile]++] = t; });
+      }
+    }
+  };
+
+  // Step II: visibility sort.  A sort with a serial phase (the topological
+  // sort's relaxation) runs the order-independent work on the other core
+  // meanwhile: the pixel boxes and classes, the tiles' counts, and then
+  // the binning itself, following the order as it grows (the tiles' lists
+  // are in order because their entries are appended in order).
   t0 = Now();
   const ViewPoint view = vtkTetFlowVisibilitySort::MakeViewPoint(camera, modelToWorld);
   if (sort->UsesRayConstraints())
@@ -857,9 +910,48 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
     sort->SetRayConstraints(&this->Constraints);
   }
   ClassTally classes;
-  sort->SetConcurrentWork([&] { pixelBoxes(0, nt, classes); });
+  vtkIdType rendered = 0;
+  int cover[4] = { width, height, -1, -1 };
+  // The boxes' union, the tetrahedra drawn and the tiles' counts, over
+  // the tetrahedra tetAt(b .. e - 1).
+  auto coverage = [&](vtkIdType b, vtkIdType e, auto&& tetAt, int64_t* count, vtkIdType& drawn, int* box4) {
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      const int16_t* box = &this->PixelBox[4 * tetAt(i)];
+      if (box[0] < 0)
+      {
+        continue;
+      }
+      ++drawn;
+      box4[0] = std::min<int>(box4[0], box[0]);
+      box4[1] = std::min<int>(box4[1], box[1]);
+      box4[2] = std::max<int>(box4[2], box[2]);
+      box4[3] = std::max<int>(box4[3], box[3]);
+      forTilesOf(box, [&](int tile) { ++count[tile]; });
+    }
+  };
+  bool binned = false, fits = true;
+  sort->SetConcurrentWork([&] {
+    pixelBoxes(0, nt, classes);
+    this->ChunkCount.assign(ntiles, 0);
+    coverage(0, nt, [](vtkIdType t) { return t; }, this->ChunkCount.data(), rendered, cover);
+    fits = tileStarts(this->ChunkCount.data());
+    if (!fits)
+    {
+      return;
+    }
+    std::copy(this->TileStart.begin(), this->TileStart.end() - 1, this->ChunkCount.begin());
+    for (vtkIdType done = 0; done < nt;)
+    {
+      const vtkIdType ready = sort->WaitForOrder(done);
+      binEntries(done, ready, this->ChunkCount.data());
+      done = ready;
+    }
+    binned = true;
+  });
   sort->ComputeOrder(mesh, view, this->Order);
-  if (sort->ConcurrentWorkPending())
+  const bool concurrent = !sort->ConcurrentWorkPending();
+  if (!concurrent)
   {
     vtkSMPThreadLocal<ClassTally> tallies;
     vtkSMPTools::For(0, nt, [&](vtkIdType b, vtkIdType e) { pixelBoxes(b, e, tallies.Local()); });
@@ -886,102 +978,72 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
     this->Progress(0.3);
   }
 
-  // Bin the order into tiles.
-  t0 = Now();
-  const int ts = std::max(4, this->TileSize);
-  const int tilesX = (width + ts - 1) / ts, tilesY = (height + ts - 1) / ts;
-  // The order cut into chunks, counted per tile in parallel; each chunk
+  // Bin the order into tiles, if the sort had no serial phase to do it in:
+  // the order cut into chunks, counted per tile in parallel; each chunk
   // then writes its entries after those of the chunks before it, so every
   // tile's list is in the visibility order.
-  const int ntiles = tilesX * tilesY;
+  t0 = Now();
   const vtkIdType norder = static_cast<vtkIdType>(this->Order.size());
-  const vtkIdType chunks = std::min<vtkIdType>(64, std::max<vtkIdType>(1, norder / 4096));
-  const vtkIdType chunk = (norder + chunks - 1) / chunks;
-  this->ChunkCount.assign(static_cast<size_t>(chunks) * ntiles, 0);
-  std::vector<vtkIdType> renderedIn(chunks, 0);
-  std::vector<std::array<int, 4>> coveredIn(chunks, { { width, height, -1, -1 } });
-  vtkSMPTools::For(0, chunks, 1, [&](vtkIdType cb, vtkIdType ce) {
-    for (vtkIdType c = cb; c < ce; ++c)
-    {
-      int64_t* count = &this->ChunkCount[c * ntiles];
-      std::array<int, 4>& cover = coveredIn[c];
-      const vtkIdType end = std::min(norder, (c + 1) * chunk);
-      for (vtkIdType i = c * chunk; i < end; ++i)
-      {
-        // The boxes are read in visibility order, scattered: fetch ahead.
-        __builtin_prefetch(&this->PixelBox[4 * this->Order[std::min(i + 32, end - 1)]]);
-        const int16_t* b = &this->PixelBox[4 * this->Order[i]];
-        if (b[0] < 0)
-        {
-          continue;
-        }
-        ++renderedIn[c];
-        cover = { { std::min<int>(cover[0], b[0]), std::min<int>(cover[1], b[1]), std::max<int>(cover[2], b[2]),
-          std::max<int>(cover[3], b[3]) } };
-        for (int y = b[1] / ts; y <= b[3] / ts; ++y)
-        {
-          for (int x = b[0] / ts; x <= b[2] / ts; ++x)
-          {
-            ++count[y * tilesX + x];
-          }
-        }
-      }
-    }
-  });
-  vtkIdType rendered = 0;
-  int cover[4] = { width, height, -1, -1 };
-  for (vtkIdType c = 0; c < chunks; ++c)
-  {
-    rendered += renderedIn[c];
-    cover[0] = std::min(cover[0], coveredIn[c][0]);
-    cover[1] = std::min(cover[1], coveredIn[c][1]);
-    cover[2] = std::max(cover[2], coveredIn[c][2]);
-    cover[3] = std::max(cover[3], coveredIn[c][3]);
-  }
-  std::copy(cover, cover + 4, stats.CoveredBox);
-  this->TileStart.assign(ntiles + 1, 0);
-  int64_t sum = 0;
-  for (int tile = 0; tile < ntiles; ++tile)
-  {
-    this->TileStart[tile] = static_cast<int32_t>(std::min<int64_t>(sum, std::numeric_limits<int32_t>::max()));
-    for (vtkIdType c = 0; c < chunks; ++c)
-    {
-      const int64_t v = this->ChunkCount[c * ntiles + tile];
-      this->ChunkCount[c * ntiles + tile] = sum;  // where chunk c's entries of the tile start
-      sum += v;
-    }
-  }
-  if (sum > std::numeric_limits<int32_t>::max() - 1)
+  if (concurrent && !fits)
   {
     error = "too many tile entries";
     return false;
   }
-  this->TileStart[ntiles] = static_cast<int32_t>(sum);
-  this->TileItems.resize(sum);
-  vtkSMPTools::For(0, chunks, 1, [&](vtkIdType cb, vtkIdType ce) {
-    for (vtkIdType c = cb; c < ce; ++c)
-    {
-      int64_t* fill = &this->ChunkCount[c * ntiles];
-      const vtkIdType end = std::min(norder, (c + 1) * chunk);
-      for (vtkIdType i = c * chunk; i < end; ++i)
+  if (!binned)
+  {
+    const vtkIdType chunks = std::min<vtkIdType>(64, std::max<vtkIdType>(1, norder / 4096));
+    const vtkIdType chunk = (norder + chunks - 1) / chunks;
+    this->ChunkCount.assign(static_cast<size_t>(chunks) * ntiles, 0);
+    std::vector<vtkIdType> renderedIn(chunks, 0);
+    std::vector<std::array<int, 4>> coveredIn(chunks, { { width, height, -1, -1 } });
+    vtkSMPTools::For(0, chunks, 1, [&](vtkIdType cb, vtkIdType ce) {
+      for (vtkIdType c = cb; c < ce; ++c)
       {
-        __builtin_prefetch(&this->PixelBox[4 * this->Order[std::min(i + 32, end - 1)]]);
-        const int32_t t = this->Order[i];
-        const int16_t* b = &this->PixelBox[4 * t];
-        if (b[0] < 0)
-        {
-          continue;
-        }
-        for (int y = b[1] / ts; y <= b[3] / ts; ++y)
-        {
-          for (int x = b[0] / ts; x <= b[2] / ts; ++x)
-          {
-            this->TileItems[fill[y * tilesX + x]++] = t;
-          }
-        }
+        const vtkIdType end = std::min(norder, (c + 1) * chunk);
+        coverage(c * chunk, end, [&](vtkIdType i) {
+          // The boxes are read in visibility order, scattered: fetch ahead.
+          __builtin_prefetch(&this->PixelBox[4 * this->Order[std::min(i + 32, end - 1)]]);
+          return this->Order[i];
+        }, &this->ChunkCount[c * ntiles], renderedIn[c], coveredIn[c].data());
+      }
+    });
+    std::vector<int64_t> total(ntiles, 0);
+    for (vtkIdType c = 0; c < chunks; ++c)
+    {
+      rendered += renderedIn[c];
+      cover[0] = std::min(cover[0], coveredIn[c][0]);
+      cover[1] = std::min(cover[1], coveredIn[c][1]);
+      cover[2] = std::max(cover[2], coveredIn[c][2]);
+      cover[3] = std::max(cover[3], coveredIn[c][3]);
+      for (int tile = 0; tile < ntiles; ++tile)
+      {
+        total[tile] += this->ChunkCount[c * ntiles + tile];
       }
     }
-  });
+    if (!tileStarts(total.data()))
+    {
+      error = "too many tile entries";
+      return false;
+    }
+    // Where chunk c's entries of each tile start.
+    for (int tile = 0; tile < ntiles; ++tile)
+    {
+      int64_t at = this->TileStart[tile];
+      for (vtkIdType c = 0; c < chunks; ++c)
+      {
+        const int64_t v = this->ChunkCount[c * ntiles + tile];
+        this->ChunkCount[c * ntiles + tile] = at;
+        at += v;
+      }
+    }
+    vtkSMPTools::For(0, chunks, 1, [&](vtkIdType cb, vtkIdType ce) {
+      for (vtkIdType c = cb; c < ce; ++c)
+      {
+        binEntries(c * chunk, std::min(norder, (c + 1) * chunk), &this->ChunkCount[c * ntiles]);
+      }
+    });
+  }
+  std::copy(cover, cover + 4, stats.CoveredBox);
   stats.RenderedTetrahedra = rendered;
   stats.BinSeconds = Now() - t0;
   if (this->Progress)

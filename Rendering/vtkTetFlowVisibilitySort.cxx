@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 vtkTetFlowVisibilitySort::vtkTetFlowVisibilitySort()
   : RadixScratch(new tetflow::RadixSortScratch)
@@ -95,6 +96,22 @@ vtkIdTypeArray* vtkTetFlowVisibilitySort::GetNextCells()
   }
   this->Position += n;
   return this->Cells;
+}
+
+vtkIdType vtkTetFlowVisibilitySort::WaitForOrder(vtkIdType have) const
+{
+  vtkIdType ready;
+  while ((ready = this->Published.load(std::memory_order_acquire)) <= have)
+  {
+    // The producer is on the other core: wait without taking the memory
+    // traffic from it.
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#else
+    std::this_thread::yield();
+#endif
+  }
+  return ready;
 }
 
 size_t vtkTetFlowVisibilitySort::MemoryBytes() const

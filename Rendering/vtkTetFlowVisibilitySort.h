@@ -17,6 +17,7 @@
 #include "tetflowRenderingModule.h"
 #include "vtkVisibilitySort.h"
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -89,6 +90,15 @@ public:
     this->ConcurrentWork = nullptr;
     return pending;
   }
+  /**
+   * For the concurrent work: the order as it grows.  While the work runs,
+   * the order vector given to ComputeOrder() already holds a slot for every
+   * cell, and its first WaitForOrder(have) entries are final; the call
+   * returns once that is more than `have` (which must be less than the
+   * number of cells).  A consumer can so bin the order into tiles while the
+   * serial phase is still producing it.
+   */
+  vtkIdType WaitForOrder(vtkIdType have) const;
   /** Bytes held by the sort's buffers (kept between frames). */
   virtual size_t MemoryBytes() const;
 #endif
@@ -104,6 +114,9 @@ protected:
   vtkIdType NumberOfCycleBreaks = 0;
   const std::vector<std::pair<int32_t, int32_t>>* RayConstraints = nullptr;
   std::function<void()> ConcurrentWork;
+  /** Entries of the order final so far (see WaitForOrder()); a sort with
+   *  a serial phase stores it now and then, and all cells at its end. */
+  std::atomic<vtkIdType> Published{ 0 };
   /** The radix sort's buffers, kept between frames. */
   std::unique_ptr<tetflow::RadixSortScratch> RadixScratch;
 

@@ -262,8 +262,13 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
       ready.Push(static_cast<int32_t>(t));
     }
   }
-  frontToBack.clear();
-  frontToBack.reserve(n);
+  // Every cell's slot now, written through a plain pointer (a vector's
+  // end would be reloaded after each store to the cells), the prefix
+  // published as it grows for the concurrent work (WaitForOrder()).
+  frontToBack.resize(n);
+  int32_t* emitted = frontToBack.data();
+  vtkIdType count = 0;
+  this->Published.store(0, std::memory_order_relaxed);
   // The loop below is serial: the caller's concurrent work on the other core.
   std::thread alongside;
   if (this->ConcurrentWork)
@@ -274,7 +279,7 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
   this->NumberOfCycleBreaks = 0;
   bool haveVisit = false;
   size_t cursor = 0;
-  while (static_cast<vtkIdType>(frontToBack.size()) < n)
+  while (count < n)
   {
     int32_t t = -1;
     int32_t c;
@@ -361,7 +366,11 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
     }
     KahnCell& cell = cells[t];
     cell.Flags |= Done;
-    frontToBack.push_back(t);
+    emitted[count++] = t;
+    if ((count & 4095) == 0)
+    {
+      this->Published.store(count, std::memory_order_release);
+    }
     for (int k = 0; k < 4; ++k)
     {
       if (cell.Behind & (1u << k))
@@ -391,6 +400,7 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
       }
     }
   }
+  this->Published.store(n, std::memory_order_release);
   if (alongside.joinable())
   {
     alongside.join();
