@@ -137,28 +137,24 @@ int main()
     // a kink).
     std::set<double> vtkNodes;
     double node[6], next[6];
+    // size nodes, node i read by get(i, values), its (midpoint, sharpness)
+    // at values[shape].
+    auto addNodes = [&](int size, auto&& get, int shape) {
+      for (int i = 0; i < size; ++i)
+      {
+        get(i, node);
+        vtkNodes.insert(node[0]);
+        if (i + 1 < size && (node[shape] != 0.5 || node[shape + 1] != 0.0))
+        {
+          get(i + 1, next);
+          vtkNodes.insert(node[0] + node[shape] * (next[0] - node[0]));
+        }
+      }
+    };
     vtkColorTransferFunction* ctf = p->GetRGBTransferFunction(0);
-    for (int i = 0; i < ctf->GetSize(); ++i)
-    {
-      ctf->GetNodeValue(i, node);
-      vtkNodes.insert(node[0]);
-      if (i + 1 < ctf->GetSize() && (node[4] != 0.5 || node[5] != 0.0))
-      {
-        ctf->GetNodeValue(i + 1, next);
-        vtkNodes.insert(node[0] + node[4] * (next[0] - node[0]));
-      }
-    }
     vtkPiecewiseFunction* otf = p->GetScalarOpacity(0);
-    for (int i = 0; i < otf->GetSize(); ++i)
-    {
-      otf->GetNodeValue(i, node);
-      vtkNodes.insert(node[0]);
-      if (i + 1 < otf->GetSize() && (node[2] != 0.5 || node[3] != 0.0))
-      {
-        otf->GetNodeValue(i + 1, next);
-        vtkNodes.insert(node[0] + node[2] * (next[0] - node[0]));
-      }
-    }
+    addNodes(ctf->GetSize(), [&](int i, double* v) { ctf->GetNodeValue(i, v); }, 4);
+    addNodes(otf->GetSize(), [&](int i, double* v) { otf->GetNodeValue(i, v); }, 2);
     bool nodesKept = true;
     double nodeError = 0.0;
     for (const double x : vtkNodes)
