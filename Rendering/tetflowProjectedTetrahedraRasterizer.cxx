@@ -739,9 +739,8 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
     this->Progress(0.1);
   }
 
-  // Each tetrahedron's pixel box (and whether it crosses the near plane):
-  // independent of the order, so computed during the sort's serial phase
-  // if it has one (the topological sort's relaxation of in-degrees).
+  // Each tetrahedron's pixel box (and whether it crosses the near plane),
+  // independent of the order.
   const vtkIdType nt = mesh.NumberOfTets;
   this->PixelBox.resize(4 * nt);
   this->Clipped.resize(nt);
@@ -898,10 +897,12 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
   };
 
   // Step II: visibility sort.  A sort with a serial phase (the topological
-  // sort's relaxation) runs the order-independent work on the other core
-  // meanwhile: the pixel boxes and classes, the tiles' counts, and then
-  // the binning itself, following the order as it grows (the tiles' lists
-  // are in order because their entries are appended in order).
+  // sort's relaxation) has the other core bin meanwhile: the tiles' counts
+  // (order-independent), then every entry appended to its tiles following
+  // the order as it grows (so the tiles' lists are in order).  Measured on
+  // Oxygen Post: Kahn's loop ~19 ms alone, ~23 ms with the pixel boxes
+  // beside it, which then outlasted it; so the boxes come first, on both
+  // cores.
   t0 = Now();
   const ViewPoint view = vtkTetFlowVisibilitySort::MakeViewPoint(camera, modelToWorld);
   if (sort->UsesRayConstraints())
@@ -930,9 +931,22 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
       forTilesOf(box, [&](int tile) { ++count[tile]; });
     }
   };
+  {
+    // The boxes and classes first, on both cores: the serial phase then
+    // runs without their memory traffic beside it.
+    vtkSMPThreadLocal<ClassTally> tallies;
+    vtkSMPTools::For(0, nt, [&](vtkIdType b, vtkIdType e) { pixelBoxes(b, e, tallies.Local()); });
+    for (const ClassTally& t : tallies)
+    {
+      for (int c = 0; c < 5; ++c)
+      {
+        classes.ClassCounts[c] += t.ClassCounts[c];
+      }
+      classes.Triangles += t.Triangles;
+    }
+  }
   bool binned = false, fits = true;
   sort->SetConcurrentWork([&] {
-    pixelBoxes(0, nt, classes);
     this->ChunkCount.assign(ntiles, 0);
     coverage(0, nt, [](vtkIdType t) { return t; }, this->ChunkCount.data(), rendered, cover);
     fits = tileStarts(this->ChunkCount.data());
@@ -951,19 +965,6 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
   });
   sort->ComputeOrder(mesh, view, this->Order);
   const bool concurrent = !sort->ConcurrentWorkPending();
-  if (!concurrent)
-  {
-    vtkSMPThreadLocal<ClassTally> tallies;
-    vtkSMPTools::For(0, nt, [&](vtkIdType b, vtkIdType e) { pixelBoxes(b, e, tallies.Local()); });
-    for (const ClassTally& t : tallies)
-    {
-      for (int c = 0; c < 5; ++c)
-      {
-        classes.ClassCounts[c] += t.ClassCounts[c];
-      }
-      classes.Triangles += t.Triangles;
-    }
-  }
   for (int c = 0; c < 5; ++c)
   {
     stats.ClassCounts[c] = classes.ClassCounts[c];
