@@ -182,9 +182,9 @@ public:
   vtkIdType GetNumberOfTriangles();
   vtkIdType GetNumberOfFragments();
   vtkIdType GetNumberOfCycleBreaks();
-  /** Seconds.  The sort's includes the gap relations and the pixel boxes
-   *  (computed beside the topological sort's serial loop, after the other
-   *  sorts); binning is the order's cut into tiles. */
+  /** Seconds.  The sort's includes the gap relations, the pixel boxes and,
+   *  with the topological sort, the order's cut into tiles (done beside its
+   *  serial loop); binning is that cut after the other sorts. */
   double GetSortTime();
   double GetProjectionTime();
   double GetBinningTime();

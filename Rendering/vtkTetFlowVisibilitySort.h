@@ -75,9 +75,10 @@ public:
   /** Whether ComputeOrder() honours SetRayConstraints(). */
   virtual bool UsesRayConstraints() const { return false; }
   /**
-   * Work of the caller's that does not depend on the order, for the next
-   * ComputeOrder(): a sort with a serial phase runs it on a thread of its
-   * own during that phase, so that the other core is not idle.
+   * Work of the caller's for the next ComputeOrder(): a sort with a serial
+   * phase runs it on a thread of its own during that phase, so that the
+   * other core is not idle.  The work may follow the order as it grows
+   * (WaitForOrder()).
    */
   void SetConcurrentWork(std::function<void()> work) { this->ConcurrentWork = std::move(work); }
   /**
