@@ -421,7 +421,7 @@ TETFLOW_AVX2 void IntegrateAVX2(const TransferFunction& tf, FragmentBatch& b)
 TETFLOW_AVX2 inline bool CompositeOne(const FragmentBatch& b, int k, float* rgba)
 {
   float* out = rgba + 4 * static_cast<size_t>(b.Pixel[k]);
-  const float remaining = 1.0f - out[3];
+  const float remaining = out[3] >= FragmentBatch::Opaque ? 0.0f : 1.0f - out[3];
   out[0] = std::fma(remaining, b.Color[0][k], out[0]);
   out[1] = std::fma(remaining, b.Color[1][k], out[1]);
   out[2] = std::fma(remaining, b.Color[2][k], out[2]);
@@ -469,7 +469,9 @@ TETFLOW_AVX2 bool CompositeAVX2(const FragmentBatch& b, float* rgba)
     const __m256 t2 = _mm256_unpacklo_ps(r2, r3), t3 = _mm256_unpackhi_ps(r2, r3);
     const __m256 red = _mm256_shuffle_ps(t0, t2, 0x44), green = _mm256_shuffle_ps(t0, t2, 0xEE);
     const __m256 blue = _mm256_shuffle_ps(t1, t3, 0x44), alpha = _mm256_shuffle_ps(t1, t3, 0xEE);
-    const __m256 remaining = _mm256_sub_ps(one, alpha);
+    // (An opaque pixel takes nothing more.)
+    const __m256 remaining =
+      _mm256_andnot_ps(_mm256_cmp_ps(alpha, limit, _CMP_GE_OQ), _mm256_sub_ps(one, alpha));
     const __m256 c[4] = { _mm256_fmadd_ps(remaining, _mm256_loadu_ps(b.Color[0] + k), red),
       _mm256_fmadd_ps(remaining, _mm256_loadu_ps(b.Color[1] + k), green),
       _mm256_fmadd_ps(remaining, _mm256_loadu_ps(b.Color[2] + k), blue),
@@ -564,7 +566,7 @@ void FragmentBatch::Flush(const TransferFunction& tf, float* rgba)
   for (int k = 0; k < this->Count; ++k)
   {
     float* out = rgba + 4 * static_cast<size_t>(this->Pixel[k]);
-    const float remaining = 1.0f - out[3];
+    const float remaining = out[3] >= Opaque ? 0.0f : 1.0f - out[3];
     out[0] += remaining * this->Color[0][k];
     out[1] += remaining * this->Color[1][k];
     out[2] += remaining * this->Color[2][k];

@@ -28,12 +28,14 @@ struct FragmentBatch
   static constexpr int Capacity = 512;
   // Room past Capacity for a whole vector of 8 lanes written at Count.
   static constexpr int Slack = 8;
-  /** Opacity from which a pixel takes no more fragments. */
+  /** Opacity from which a pixel takes no more fragments: the composite
+   *  adds nothing to it (so what a pixel holds does not depend on where
+   *  batches were flushed), and scan conversion skips its fragments once it
+   *  knows (an optimization only). */
   static constexpr float Opaque = 0.9999999f;
   int Count = 0;
-  /** Whether a flush made a pixel opaque: until then scan conversion need
-   *  not read the pixels' opacity (a batch composites into pixels no other
-   *  batch touches during a frame). */
+  /** Whether a flush made a pixel opaque, or the caller says one may be:
+   *  until then scan conversion need not read the pixels' opacity. */
   bool SawOpaque = false;
   int32_t Pixel[Capacity + Slack];
   float Front[Capacity + Slack];   // scalar where the ray enters the segment

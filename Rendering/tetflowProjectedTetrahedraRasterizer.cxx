@@ -18,6 +18,17 @@
 
 namespace tetflow
 {
+// A thread's share of steps III-VI.
+struct RasterThread
+{
+  vtkIdType Fragments = 0;
+  FragmentBatch Batch;  // this thread's fragments not yet integrated
+  ScanScratch Scratch;
+};
+
+ProjectedTetrahedraRasterizer::ProjectedTetrahedraRasterizer() = default;
+ProjectedTetrahedraRasterizer::~ProjectedTetrahedraRasterizer() = default;
+
 namespace
 {
 double Now()
@@ -51,12 +62,6 @@ struct ClassTally
   vtkIdType Triangles = 0;
 };
 
-struct ThreadStats
-{
-  vtkIdType Fragments = 0;
-  FragmentBatch Batch;  // this thread's fragments not yet integrated
-  ScanScratch Scratch;
-};
 
 struct TileContext
 {
@@ -67,6 +72,7 @@ struct TileContext
   const int16_t* PixelBox;
   const uint8_t* Clipped;
   const int32_t* TileStart;
+  const int32_t* TileFrom;  // per tile, its first item not rasterized yet
   const int32_t* TileItems;
   ScanTarget Target;
   int Width, Height, TileSize, TilesX;
@@ -235,112 +241,122 @@ TETFLOW_AVX2 int SetupFour(const TileContext& ctx, const ItemSetup* items, doubl
 }
 #endif
 
+// Steps III-VI for the items [first, last) of a tile, in order, into the
+// thread's batch (not flushed: the caller flushes before another thread
+// may take the tile).
+void RasterTileItems(const TileContext& ctx, RasterThread& st, vtkIdType tile, int32_t first, int32_t last)
+{
+  const bool vector = UsesAVX2();
+  const int tx = static_cast<int>(tile % ctx.TilesX);
+  const int ty = static_cast<int>(tile / ctx.TilesX);
+  const int x0 = tx * ctx.TileSize, y0 = ty * ctx.TileSize;
+  const int x1 = std::min(ctx.Width, x0 + ctx.TileSize) - 1;
+  const int y1 = std::min(ctx.Height, y0 + ctx.TileSize) - 1;
+  // Four items at a time: their set-ups together (in AVX2), then each
+  // scan-converted in the tile's order.
+  for (int32_t item = first; item < last; item += 4)
+  {
+    // The items are in visibility order, scattered over the mesh's
+    // arrays: fetch ahead, the connectivity, box and gradient first,
+    // then the vertices and the scalar the set-up reads.
+    for (int32_t ahead = item + 16; ahead < std::min(last, item + 20); ++ahead)
+    {
+      const int32_t t = ctx.TileItems[ahead];
+      __builtin_prefetch(&ctx.Mesh->Tets[4 * t]);
+      __builtin_prefetch(&ctx.PixelBox[4 * t]);
+      __builtin_prefetch(&ctx.Gradients[3 * t]);
+      __builtin_prefetch(&ctx.Clipped[t]);
+    }
+    for (int32_t ahead = item + 8; ahead < std::min(last, item + 12); ++ahead)
+    {
+      const int32_t* w = &ctx.Mesh->Tets[4 * ctx.TileItems[ahead]];
+      for (int k = 0; k < 4; ++k)
+      {
+        __builtin_prefetch(&ctx.Mesh->Points[3 * w[k]]);
+        __builtin_prefetch(&ctx.Screen[2 * w[k]]);
+      }
+      __builtin_prefetch(&ctx.Mesh->Scalars[ctx.Mesh->CellScalars ? ctx.TileItems[ahead] : w[0]]);
+    }
+    const int lanes = std::min<int32_t>(4, last - item);
+    ItemSetup items[4];
+    for (int lane = 0; lane < 4; ++lane)
+    {
+      // (A short last group repeats its last item.)
+      const int32_t tet = ctx.TileItems[item + std::min(lane, lanes - 1)];
+      const int16_t* box = &ctx.PixelBox[4 * tet];
+      items[lane] = { tet, std::max<int>(x0, box[0]), std::max<int>(y0, box[1]), std::min<int>(x1, box[2]),
+        std::min<int>(y1, box[3]) };
+    }
+    alignas(32) double planes[4 * PlaneValues];
+    int valid = 0, exact = 0, stride = 4;
+#ifdef TETFLOW_AVX2_PATH
+    if (vector)
+    {
+      const int bits = SetupFour(ctx, items, planes);
+      valid = bits & 15;
+      exact = bits >> 4;
+    }
+    else
+#endif
+    {
+      stride = 1;
+      for (int lane = 0; lane < lanes; ++lane)
+      {
+        const int bits = SetupOne(ctx, items[lane], planes + PlaneValues * lane);
+        valid |= (bits & 1) << lane;
+        exact |= (bits >> 1) << lane;
+      }
+    }
+    for (int lane = 0; lane < lanes; ++lane)
+    {
+      const ItemSetup& it = items[lane];
+      const int32_t* v = &ctx.Mesh->Tets[4 * it.Tet];
+      const bool clipped = ctx.Clipped[it.Tet] != 0;
+      if (valid & (1 << lane))
+      {
+        // Steps III-VI over the tetrahedron's pixels within this tile.
+        ScanSetup scan;
+        const double* mine = stride == 4 ? planes + lane : planes + PlaneValues * lane;
+        ForEachPlaneValue(scan, [mine, stride](int k, float& x) { x = static_cast<float>(mine[k * stride]); });
+        scan.X0 = it.X0;
+        scan.Y0 = it.Y0;
+        scan.X1 = it.X1;
+        scan.Y1 = it.Y1;
+        scan.HasSilhouette = !clipped;
+        scan.UseExact = (exact >> lane) & 1;
+        if (scan.UseExact)
+        {
+          ForEachPlaneValue(scan.Exact, [mine, stride](int k, double& x) { x = mine[k * stride]; });
+        }
+        for (int k = 0; k < 4; ++k)
+        {
+          scan.Q[k][0] = ctx.Screen[2 * v[k]];
+          scan.Q[k][1] = ctx.Screen[2 * v[k] + 1];
+          scan.HasSilhouette =
+            scan.HasSilhouette && std::abs(scan.Q[k][0]) < 1e9 && std::abs(scan.Q[k][1]) < 1e9;
+        }
+        st.Fragments += ScanConvert(scan, ctx.Target, st.Scratch, st.Batch);
+      }
+    }
+  }
+}
+
+// The tiles' items not rasterized yet (from TileFrom: where the sort's
+// serial phase left each tile) to their ends.
 struct TileWorker
 {
   const TileContext& Ctx;
-  vtkSMPThreadLocal<ThreadStats>& Stats;
+  vtkSMPThreadLocal<RasterThread>& Stats;
+  bool SawOpaque;  // whether the rasterizing during the sort made a pixel opaque
   void operator()(vtkIdType begin, vtkIdType end)
   {
-    ThreadStats& st = this->Stats.Local();
-    const TileContext& ctx = this->Ctx;
-    const bool vector = UsesAVX2();
+    RasterThread& st = this->Stats.Local();
+    st.Batch.SawOpaque = st.Batch.SawOpaque || this->SawOpaque;
     for (vtkIdType tile = begin; tile < end; ++tile)
     {
-      const int tx = static_cast<int>(tile % ctx.TilesX);
-      const int ty = static_cast<int>(tile / ctx.TilesX);
-      const int x0 = tx * ctx.TileSize, y0 = ty * ctx.TileSize;
-      const int x1 = std::min(ctx.Width, x0 + ctx.TileSize) - 1;
-      const int y1 = std::min(ctx.Height, y0 + ctx.TileSize) - 1;
-      const int32_t first = ctx.TileStart[tile], last = ctx.TileStart[tile + 1];
-      // Four items at a time: their set-ups together (in AVX2), then each
-      // scan-converted in the tile's order.
-      for (int32_t item = first; item < last; item += 4)
-      {
-        // The items are in visibility order, scattered over the mesh's
-        // arrays: fetch ahead, the connectivity, box and gradient first,
-        // then the vertices and the scalar the set-up reads.
-        for (int32_t ahead = item + 16; ahead < std::min(last, item + 20); ++ahead)
-        {
-          const int32_t t = ctx.TileItems[ahead];
-          __builtin_prefetch(&ctx.Mesh->Tets[4 * t]);
-          __builtin_prefetch(&ctx.PixelBox[4 * t]);
-          __builtin_prefetch(&ctx.Gradients[3 * t]);
-          __builtin_prefetch(&ctx.Clipped[t]);
-        }
-        for (int32_t ahead = item + 8; ahead < std::min(last, item + 12); ++ahead)
-        {
-          const int32_t* w = &ctx.Mesh->Tets[4 * ctx.TileItems[ahead]];
-          for (int k = 0; k < 4; ++k)
-          {
-            __builtin_prefetch(&ctx.Mesh->Points[3 * w[k]]);
-            __builtin_prefetch(&ctx.Screen[2 * w[k]]);
-          }
-          __builtin_prefetch(&ctx.Mesh->Scalars[ctx.Mesh->CellScalars ? ctx.TileItems[ahead] : w[0]]);
-        }
-        const int lanes = std::min<int32_t>(4, last - item);
-        ItemSetup items[4];
-        for (int lane = 0; lane < 4; ++lane)
-        {
-          // (A short last group repeats its last item.)
-          const int32_t tet = ctx.TileItems[item + std::min(lane, lanes - 1)];
-          const int16_t* box = &ctx.PixelBox[4 * tet];
-          items[lane] = { tet, std::max<int>(x0, box[0]), std::max<int>(y0, box[1]), std::min<int>(x1, box[2]),
-            std::min<int>(y1, box[3]) };
-        }
-        alignas(32) double planes[4 * PlaneValues];
-        int valid = 0, exact = 0, stride = 4;
-#ifdef TETFLOW_AVX2_PATH
-        if (vector)
-        {
-          const int bits = SetupFour(ctx, items, planes);
-          valid = bits & 15;
-          exact = bits >> 4;
-        }
-        else
-#endif
-        {
-          stride = 1;
-          for (int lane = 0; lane < lanes; ++lane)
-          {
-            const int bits = SetupOne(ctx, items[lane], planes + PlaneValues * lane);
-            valid |= (bits & 1) << lane;
-            exact |= (bits >> 1) << lane;
-          }
-        }
-        for (int lane = 0; lane < lanes; ++lane)
-        {
-          const ItemSetup& it = items[lane];
-          const int32_t* v = &ctx.Mesh->Tets[4 * it.Tet];
-          const bool clipped = ctx.Clipped[it.Tet] != 0;
-          if (valid & (1 << lane))
-          {
-            // Steps III-VI over the tetrahedron's pixels within this tile.
-            ScanSetup scan;
-            const double* mine = stride == 4 ? planes + lane : planes + PlaneValues * lane;
-            ForEachPlaneValue(scan, [mine, stride](int k, float& x) { x = static_cast<float>(mine[k * stride]); });
-            scan.X0 = it.X0;
-            scan.Y0 = it.Y0;
-            scan.X1 = it.X1;
-            scan.Y1 = it.Y1;
-            scan.HasSilhouette = !clipped;
-            scan.UseExact = (exact >> lane) & 1;
-            if (scan.UseExact)
-            {
-              ForEachPlaneValue(scan.Exact, [mine, stride](int k, double& x) { x = mine[k * stride]; });
-            }
-            for (int k = 0; k < 4; ++k)
-            {
-              scan.Q[k][0] = ctx.Screen[2 * v[k]];
-              scan.Q[k][1] = ctx.Screen[2 * v[k] + 1];
-              scan.HasSilhouette =
-                scan.HasSilhouette && std::abs(scan.Q[k][0]) < 1e9 && std::abs(scan.Q[k][1]) < 1e9;
-            }
-            st.Fragments += ScanConvert(scan, ctx.Target, st.Scratch, st.Batch);
-          }
-        }
-      }
+      RasterTileItems(this->Ctx, st, tile, this->Ctx.TileFrom[tile], this->Ctx.TileStart[tile + 1]);
     }
-    st.Batch.Flush(*ctx.Target.TF, ctx.Target.RGBA);
+    st.Batch.Flush(*this->Ctx.Target.TF, this->Ctx.Target.RGBA);
   }
 };
 
@@ -530,9 +546,15 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
 
 size_t ProjectedTetrahedraRasterizer::MemoryBytes() const
 {
-  return VectorBytes(this->Constraints, this->HitStart, this->Screen, this->NearClip, this->FarClip,
-    this->Order, this->PixelBox, this->Clipped, this->TileStart, this->TileItems, this->ChunkCount,
-    this->RayLength, this->MinT, this->MaxT);
+  size_t ahead = 0;
+  if (this->Ahead)
+  {
+    ahead = sizeof(RasterThread) +
+      VectorBytes(this->Ahead->Scratch.DI, this->Ahead->Scratch.DJ, this->Ahead->Scratch.Pixel);
+  }
+  return ahead + VectorBytes(this->Constraints, this->HitStart, this->Screen, this->NearClip, this->FarClip,
+    this->Order, this->PixelBox, this->Clipped, this->TileStart, this->TileFrom, this->TileItems,
+    this->ChunkCount, this->RayLength, this->MinT, this->MaxT);
 }
 
 bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const TransferFunction& tf,
@@ -851,6 +873,24 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
   const int ts = std::max(4, this->TileSize);
   const int tilesX = (width + ts - 1) / ts, tilesY = (height + ts - 1) / ts;
   const int ntiles = tilesX * tilesY;
+  // What steps III-VI read (the tiles' lists once they are made).
+  TileContext ctx;
+  ctx.Mesh = &mesh;
+  ctx.Gradients = mesh.ScalarGradients().data();
+  ctx.Frame = &rf;
+  ctx.Screen = this->Screen.data();
+  ctx.PixelBox = this->PixelBox.data();
+  ctx.Clipped = this->Clipped.data();
+  ctx.Target.Width = width;
+  ctx.Target.RayLength = this->RayLength.data();
+  ctx.Target.MinT = minT;
+  ctx.Target.MaxT = maxT;
+  ctx.Target.RGBA = rgba;
+  ctx.Target.TF = &tf;
+  ctx.Width = width;
+  ctx.Height = height;
+  ctx.TileSize = ts;
+  ctx.TilesX = tilesX;
   auto forTilesOf = [ts, tilesX](const int16_t* box, auto&& visit) {
     for (int y = box[1] / ts; y <= box[3] / ts; ++y)
     {
@@ -877,6 +917,10 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
     }
     this->TileStart[ntiles] = static_cast<int32_t>(sum);
     this->TileItems.resize(sum);
+    this->TileFrom.assign(this->TileStart.begin(), this->TileStart.end() - 1);
+    ctx.TileStart = this->TileStart.data();
+    ctx.TileFrom = this->TileFrom.data();
+    ctx.TileItems = this->TileItems.data();
     return true;
   };
   // Appends the order's entries [begin, end) to their tiles' lists, each
@@ -954,11 +998,51 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
     {
       return;
     }
-    std::copy(this->TileStart.begin(), this->TileStart.end() - 1, this->ChunkCount.begin());
+    int64_t* fill = this->ChunkCount.data();
+    std::copy(this->TileStart.begin(), this->TileStart.end() - 1, fill);
+    if (!this->Ahead)
+    {
+      this->Ahead.reset(new RasterThread);
+    }
+    this->Ahead->Fragments = 0;
+    this->Ahead->Batch.SawOpaque = false;
+    // Caught up with the sort: raster the tile with the most items waiting
+    // (a prefix of its list, which grows in order; front to back, the rest
+    // composites under it later), at most 256 of them, so that the sort's
+    // end waits little.  Whether there was one worth it.
+    auto rasterAhead = [&] {
+      int best = -1;
+      int64_t most = 63;
+      for (int tile = 0; tile < ntiles; ++tile)
+      {
+        if (fill[tile] - this->TileFrom[tile] > most)
+        {
+          most = fill[tile] - this->TileFrom[tile];
+          best = tile;
+        }
+      }
+      if (best < 0)
+      {
+        return false;
+      }
+      const int32_t last = this->TileFrom[best] + static_cast<int32_t>(std::min<int64_t>(most, 256));
+      RasterTileItems(ctx, *this->Ahead, best, this->TileFrom[best], last);
+      this->Ahead->Batch.Flush(tf, rgba);
+      this->TileFrom[best] = last;
+      return true;
+    };
     for (vtkIdType done = 0; done < nt;)
     {
-      const vtkIdType ready = sort->WaitForOrder(done);
-      binEntries(done, ready, this->ChunkCount.data());
+      vtkIdType ready = sort->PeekOrder();
+      if (ready <= done)
+      {
+        if (rasterAhead())
+        {
+          continue;
+        }
+        ready = sort->WaitForOrder(done);
+      }
+      binEntries(done, ready, fill);
       done = ready;
     }
     binned = true;
@@ -1054,29 +1138,13 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
 
   // Steps III-VI, tiles in parallel.
   t0 = Now();
-  TileContext ctx;
-  ctx.Mesh = &mesh;
-  ctx.Gradients = mesh.ScalarGradients().data();
-  ctx.Frame = &rf;
-  ctx.Screen = this->Screen.data();
-  ctx.PixelBox = this->PixelBox.data();
-  ctx.Clipped = this->Clipped.data();
-  ctx.TileStart = this->TileStart.data();
-  ctx.TileItems = this->TileItems.data();
-  ctx.Target.Width = width;
-  ctx.Target.RayLength = this->RayLength.data();
-  ctx.Target.MinT = minT;
-  ctx.Target.MaxT = maxT;
-  ctx.Target.RGBA = rgba;
-  ctx.Target.TF = &tf;
-  ctx.Width = width;
-  ctx.Height = height;
-  ctx.TileSize = ts;
-  ctx.TilesX = tilesX;
-  vtkSMPThreadLocal<ThreadStats> local;
-  TileWorker worker{ ctx, local };
+  // (After the rasterizing done during the sort, if any.)
+  const RasterThread* ahead = binned ? this->Ahead.get() : nullptr;
+  vtkSMPThreadLocal<RasterThread> local;
+  TileWorker worker{ ctx, local, ahead && ahead->Batch.SawOpaque };
   vtkSMPTools::For(0, ntiles, 1, worker);
-  for (const ThreadStats& s : local)
+  stats.Fragments += ahead ? ahead->Fragments : 0;
+  for (const RasterThread& s : local)
   {
     stats.Fragments += s.Fragments;
   }

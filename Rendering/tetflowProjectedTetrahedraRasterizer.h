@@ -27,6 +27,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -37,6 +38,7 @@ class vtkMatrix4x4;
 namespace tetflow
 {
 struct PreparedMesh;
+struct RasterThread;
 
 struct FrameStatistics
 {
@@ -56,6 +58,8 @@ struct FrameStatistics
 class ProjectedTetrahedraRasterizer
 {
 public:
+  ProjectedTetrahedraRasterizer();
+  ~ProjectedTetrahedraRasterizer();
   /** Renders mesh into rgba (width*height*4 floats, premultiplied, row 0 at
    *  the bottom), cleared first.  depth: optional window depth values in
    *  [0, 1] (width*height) of opaque geometry that the rays stop at.
@@ -91,6 +95,8 @@ private:
   std::vector<int16_t> PixelBox;  // 4 per tet: x0, y0, x1, y1, inclusive (x0 < 0: culled)
   std::vector<uint8_t> Clipped;
   std::vector<int32_t> TileStart, TileItems;
+  std::vector<int32_t> TileFrom;        // per tile, its first item not rasterized during the sort
+  std::unique_ptr<RasterThread> Ahead;  // the rasterizing done during the sort
   std::vector<int64_t> ChunkCount;  // binning: per chunk of the order and tile
   std::vector<float> RayLength, MinT, MaxT;
 };

@@ -100,6 +100,8 @@ public:
    * serial phase is still producing it.
    */
   vtkIdType WaitForOrder(vtkIdType have) const;
+  /** The same without waiting: how many entries are final now. */
+  vtkIdType PeekOrder() const { return this->Published.load(std::memory_order_acquire); }
   /** Bytes held by the sort's buffers (kept between frames). */
   virtual size_t MemoryBytes() const;
 #endif

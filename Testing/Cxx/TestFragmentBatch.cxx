@@ -159,5 +159,55 @@ int main()
       c.Name, fragments, nodes.size(), worst, bound);
     failures += ok ? 0 : 1;
   }
+
+  // Opaque pixels take nothing more, so a pixel's value does not depend on
+  // where the batches were flushed, nor on whether scan conversion already
+  // knew a pixel opaque and left its fragments out: thick fragments on a
+  // few pixels, all composited with flushes every k fragments, against a
+  // flush after each and the fragments on opaque pixels not added at all.
+  {
+    tetflow::TransferFunction tf;
+    const double range[2] = { lo, hi };
+    tf.Build(cases[0].Property, range);
+    const int pixels = 4, count = 400;
+    std::vector<float> front(count), back(count), length(count);
+    for (int k = 0; k < count; ++k)
+    {
+      front[k] = static_cast<float>(lo + (hi - lo) * uniform(rng));
+      back[k] = static_cast<float>(lo + (hi - lo) * uniform(rng));
+      length[k] = static_cast<float>(0.05 + 0.3 * uniform(rng));
+    }
+    auto composite = [&](int every, bool skipOpaque) {
+      std::vector<float> image(4 * pixels, 0.0f);
+      std::unique_ptr<tetflow::FragmentBatch> batch(new tetflow::FragmentBatch);
+      for (int k = 0; k < count; ++k)
+      {
+        if (!(skipOpaque && image[4 * (k % pixels) + 3] >= tetflow::FragmentBatch::Opaque))
+        {
+          batch->Add(k % pixels, front[k], back[k], length[k]);
+        }
+        if ((k + 1) % every == 0 || batch->Full())
+        {
+          batch->Flush(tf, image.data());
+        }
+      }
+      batch->Flush(tf, image.data());
+      return image;
+    };
+    const std::vector<float> skipped = composite(1, true);
+    bool same = true, opaque = false;
+    for (const int every : { count, 7, 64 })
+    {
+      same = same && composite(every, false) == skipped;
+    }
+    for (int p = 0; p < pixels; ++p)
+    {
+      opaque = opaque || skipped[4 * p + 3] >= tetflow::FragmentBatch::Opaque;
+    }
+    const bool ok = same && opaque;
+    std::printf("%s: opaque pixels take nothing more: the same bits whatever the flushes and skips (%s)\n",
+      ok ? "ok" : "FAILED", opaque ? "pixels reached opacity" : "no pixel became opaque: nothing checked");
+    failures += ok ? 0 : 1;
+  }
   return failures ? 1 : 0;
 }
