@@ -62,7 +62,6 @@ struct ClassTally
   vtkIdType Triangles = 0;
 };
 
-
 struct TileContext
 {
   const PreparedMesh* Mesh;

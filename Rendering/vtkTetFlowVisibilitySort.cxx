@@ -101,15 +101,19 @@ vtkIdTypeArray* vtkTetFlowVisibilitySort::GetNextCells()
 vtkIdType vtkTetFlowVisibilitySort::WaitForOrder(vtkIdType have) const
 {
   vtkIdType ready;
-  while ((ready = this->Published.load(std::memory_order_acquire)) <= have)
+  for (int spins = 0; (ready = this->Published.load(std::memory_order_acquire)) <= have; ++spins)
   {
-    // The producer is on the other core: wait without taking the memory
-    // traffic from it.
+    // The producer is on the other core, a few microseconds from its next
+    // publication: wait without taking memory traffic from it; then, in
+    // case both threads share one core, give it the core.
 #if defined(__x86_64__) || defined(__i386__)
-    __builtin_ia32_pause();
-#else
-    std::this_thread::yield();
+    if (spins < 4096)
+    {
+      __builtin_ia32_pause();
+      continue;
+    }
 #endif
+    std::this_thread::yield();
   }
   return ready;
 }
