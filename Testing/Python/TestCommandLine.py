@@ -108,6 +108,10 @@ with tempfile.TemporaryDirectory() as tmp:
               and ours["preprocessed_bytes_per_tet"] > 0,
               "bench: fragments a tet and bytes a tet (%.0f + %.0f)" % (ours["renderer_bytes_per_tet"],
                                                                        ours["preprocessed_bytes_per_tet"]))
+        check(row["multisamples"] == 0 and row["window_seconds_per_frame"] > 0,
+              "bench: the window's multisamples and its own time a frame")
+    rc, so, se = tetflow("bench", spx, "--multisamples", "-1")
+    check(rc == 2 and se.startswith("tetflow: error:") and "multisamples" in se, "bench: bad --multisamples")
     rc, so, se = tetflow("bench", spx, "--boards", "1,4", "--frames", "1", "--size", "64x64", "--json", bench)
     check(rc == 0, "bench --boards runs (%s)" % se.strip()[-200:])
     if rc == 0:

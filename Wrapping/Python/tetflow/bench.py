@@ -89,7 +89,31 @@ def make_mapper(kind, tets):
     return m
 
 
-def time_mapper(kind, tets, prop, size, frames):
+def window_seconds(size, multisamples, frames):
+    """Seconds a frame of the render window alone (no prop), as the mappers
+    are timed in it: what every mapper's frame also holds."""
+    import vtk
+    ren = vtk.vtkRenderer()
+    win = vtk.vtkRenderWindow()
+    win.SetOffScreenRendering(1)
+    win.SetMultiSamples(multisamples)
+    win.SetSize(*size)
+    win.AddRenderer(ren)
+    win.Render()
+    t0 = time.perf_counter()
+    for _ in range(frames):
+        win.Render()
+    seconds = (time.perf_counter() - t0) / frames
+    win.Finalize()
+    return seconds
+
+
+def time_mapper(kind, tets, prop, size, frames, multisamples=0):
+    """Seconds a frame of one mapper in an off-screen render window.  The
+    window has no multisampling unless asked (ParaView's default too): a
+    volume mapper draws one image, to which multisampling adds nothing but
+    the cost of resolving it, the same for every mapper (with Mesa's
+    software rasterizer ~7 ms a frame at 512x512)."""
     import vtk
     mapper = make_mapper(kind, tets)
     vol = vtk.vtkVolume()
@@ -99,6 +123,7 @@ def time_mapper(kind, tets, prop, size, frames):
     ren.AddVolume(vol)
     win = vtk.vtkRenderWindow()
     win.SetOffScreenRendering(1)
+    win.SetMultiSamples(multisamples)
     win.SetSize(*size)
     win.AddRenderer(ren)
     ren.ResetCamera()
@@ -178,7 +203,7 @@ def boards_sweep(label, tets, prop, size, frames, boards_list, cost=1):
     return {"dataset": label, "tetrahedra": n, "size": list(size), "boards_sweep": rows}
 
 
-def scaling(path, frames, kinds):
+def scaling(path, frames, kinds, multisamples=0):
     """The scaling chart (PNG): seconds per frame against tetrahedra (the
     demo at several scales, 512x512), against pixels (the demo, 256..1024
     square) and against boards (the demo, 1..36 boards, 512x512), TetFlow
@@ -200,7 +225,7 @@ def scaling(path, frames, kinds):
     for kind in kinds:
         rows = []
         for label, tets in meshes:
-            r = time_mapper(kind, tets, prop_for(tets), (512, 512), frames)
+            r = time_mapper(kind, tets, prop_for(tets), (512, 512), frames, multisamples)
             rows.append((tets.GetNumberOfCells(), r["seconds_per_frame"]))
             print("  scaling: %-9s %8d tets  %.3f s/frame" % (kind, rows[-1][0], rows[-1][1]))
             sys.stdout.flush()
@@ -209,7 +234,7 @@ def scaling(path, frames, kinds):
     for kind in kinds:
         rows = []
         for side in (256, 512, 768, 1024):
-            r = time_mapper(kind, demo, prop_for(demo), (side, side), frames)
+            r = time_mapper(kind, demo, prop_for(demo), (side, side), frames, multisamples)
             rows.append((side * side, r["seconds_per_frame"]))
             print("  scaling: %-9s %8d pixels %.3f s/frame" % (kind, side * side, rows[-1][1]))
             sys.stdout.flush()
@@ -301,13 +326,15 @@ def cmd_bench(args):
     from .scene import make_property
     if args.frames < 1 or args.frames > 1000:
         raise TetFlowError("--frames must be between 1 and 1000, not %d" % args.frames)
+    if args.multisamples < 0 or args.multisamples > 64:
+        raise TetFlowError("--multisamples must be between 0 and 64, not %d" % args.multisamples)
     kinds = [k.strip() for k in args.mappers.split(",") if k.strip()]
     for k in kinds:
         if k not in MAPPERS:
             raise TetFlowError("unknown mapper '%s' (choose from %s)" % (k, ", ".join(MAPPERS)))
     results = []
     if args.scaling:
-        results = scaling(args.scaling, args.frames, kinds)
+        results = scaling(args.scaling, args.frames, kinds, args.multisamples)
         if args.json:
             from .cli import write_json
             write_json(args.json, {"scaling": results})
@@ -346,9 +373,10 @@ def cmd_bench(args):
         diag = math.sqrt((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) or 1.0
         prop = make_property(arr.GetRange(), None, None, diag / 10.0)
         n = tets.GetNumberOfCells()
-        row = {"dataset": label, "tetrahedra": n, "size": list(args.size), "mappers": {}}
+        row = {"dataset": label, "tetrahedra": n, "size": list(args.size), "multisamples": args.multisamples,
+               "window_seconds_per_frame": window_seconds(args.size, args.multisamples, 10), "mappers": {}}
         for kind in kinds:
-            r = time_mapper(kind, tets, prop, args.size, args.frames)
+            r = time_mapper(kind, tets, prop, args.size, args.frames, args.multisamples)
             r["tets_per_second"] = n / r["seconds_per_frame"]
             row["mappers"][kind] = r
         base = row["mappers"].get("tetflow")
@@ -364,7 +392,9 @@ def cmd_bench(args):
 
 
 def print_row(row):
-    print("%s: %d tetrahedra at %dx%d" % (row["dataset"], row["tetrahedra"], row["size"][0], row["size"][1]))
+    print("%s: %d tetrahedra at %dx%d (window alone %.1f ms a frame, %d multisamples)" % (
+        row["dataset"], row["tetrahedra"], row["size"][0], row["size"][1], 1e3 * row["window_seconds_per_frame"],
+        row["multisamples"]))
     print("  %-10s %12s %14s %16s %10s %16s" % ("mapper", "s/frame", "x TetFlow time", "tets/s", "frags/tet",
                                                "bytes/tet"))
     for kind, r in row["mappers"].items():

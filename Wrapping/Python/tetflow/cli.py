@@ -500,6 +500,8 @@ def build_parser():
     b.add_argument("--size", default="512x512")
     b.add_argument("--frames", type=int, default=3)
     b.add_argument("--mappers", default="tetflow,raycast,projected,zsweep")
+    b.add_argument("--multisamples", type=int, default=0,
+                   help="the render window's multisamples (default 0; VTK's windows default to 8)")
     b.add_argument("--json", help="write the results as JSON")
     b.add_argument("--boards", help="instead, sweep the number of renderer boards, e.g. 1,2,4,8,16,36,64")
     b.add_argument("--partition-cost", choices=["cells", "area"], default="area")
