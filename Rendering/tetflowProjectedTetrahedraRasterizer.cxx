@@ -26,6 +26,13 @@ struct RasterThread
   ScanScratch Scratch;
 };
 
+// The tile workers' threads, kept between frames: their batches and scan
+// scratch are allocated once, not every frame.
+struct TileThreads
+{
+  vtkSMPThreadLocal<RasterThread> Local;
+};
+
 ProjectedTetrahedraRasterizer::ProjectedTetrahedraRasterizer() = default;
 ProjectedTetrahedraRasterizer::~ProjectedTetrahedraRasterizer() = default;
 
@@ -393,6 +400,9 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
     float T;
     int32_t Tet;  // >= 0 entering, -(tet + 1) leaving
   };
+  // (The hits are a frame's own, allocated each frame: kept, their lists
+  // would hold ~5 bytes a tetrahedron on Blunt Fin and Oxygen Post, ~30 on
+  // the Combustion chamber and ~400 on SPX, whose boundary is all gap.)
   const std::vector<int32_t>& boundary = mesh.GapFaces();
   vtkSMPThreadLocal<std::vector<Hit>> local;
   vtkSMPTools::For(0, static_cast<vtkIdType>(boundary.size()), [&](vtkIdType begin, vtkIdType end) {
@@ -481,7 +491,6 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
     start[i] += start[i - 1];
   }
   start[npix] = static_cast<int32_t>(total);
-  // (A frame's own: kept, the list would add ~15 bytes a tetrahedron.)
   std::vector<Hit> sorted(total);
   Hit* const base = sorted.data();  // null when nothing was hit: never indexed then
   vtkSMPTools::For(0, static_cast<vtkIdType>(lists.size()), 1, [&](vtkIdType lb, vtkIdType le) {
@@ -545,13 +554,20 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
 
 size_t ProjectedTetrahedraRasterizer::MemoryBytes() const
 {
-  size_t ahead = 0;
+  size_t held = 0;
   if (this->Ahead)
   {
-    ahead = sizeof(RasterThread) +
+    held = sizeof(RasterThread) +
       VectorBytes(this->Ahead->Scratch.DI, this->Ahead->Scratch.DJ, this->Ahead->Scratch.Pixel);
   }
-  return ahead + VectorBytes(this->Constraints, this->HitStart, this->Screen, this->NearClip, this->FarClip,
+  if (this->Tiles)
+  {
+    for (const RasterThread& s : this->Tiles->Local)
+    {
+      held += sizeof(RasterThread) + VectorBytes(s.Scratch.DI, s.Scratch.DJ, s.Scratch.Pixel);
+    }
+  }
+  return held + VectorBytes(this->Constraints, this->HitStart, this->Screen, this->NearClip, this->FarClip,
     this->Order, this->PixelBox, this->Clipped, this->TileStart, this->TileFrom, this->TileItems,
     this->ChunkCount, this->RayLength, this->MinT, this->MaxT);
 }
@@ -1139,7 +1155,17 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
   t0 = Now();
   // (After the rasterizing done during the sort, if any.)
   const RasterThread* ahead = binned ? this->Ahead.get() : nullptr;
-  vtkSMPThreadLocal<RasterThread> local;
+  if (!this->Tiles)
+  {
+    this->Tiles.reset(new TileThreads);
+  }
+  vtkSMPThreadLocal<RasterThread>& local = this->Tiles->Local;
+  for (RasterThread& s : local)
+  {
+    s.Fragments = 0;
+    s.Batch.Count = 0;
+    s.Batch.SawOpaque = false;
+  }
   TileWorker worker{ ctx, local, ahead && ahead->Batch.SawOpaque };
   vtkSMPTools::For(0, ntiles, 1, worker);
   stats.Fragments += ahead ? ahead->Fragments : 0;

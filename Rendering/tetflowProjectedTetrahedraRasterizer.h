@@ -39,6 +39,7 @@ namespace tetflow
 {
 struct PreparedMesh;
 struct RasterThread;
+struct TileThreads;
 
 struct FrameStatistics
 {
@@ -97,6 +98,7 @@ private:
   std::vector<int32_t> TileStart, TileItems;
   std::vector<int32_t> TileFrom;        // per tile, its first item not rasterized during the sort
   std::unique_ptr<RasterThread> Ahead;  // the rasterizing done during the sort
+  std::unique_ptr<TileThreads> Tiles;   // the tile workers' batches and scratch
   std::vector<int64_t> ChunkCount;  // binning: per chunk of the order and tile
   std::vector<float> RayLength, MinT, MaxT;
 };

@@ -21,6 +21,7 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <cstring>
 
 vtkStandardNewMacro(vtkCompositionNetworkVolumeMapper);
 
@@ -189,17 +190,25 @@ void vtkCompositionNetworkVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;  // nothing covered
   }
   const int cw = x1 - x0 + 1, ch = y1 - y0 + 1;
-  this->Bytes.resize(4 * static_cast<size_t>(cw) * ch);
+  // The rectangle packed in place at the start of RowBytes, row after row
+  // (row j goes to j * cw, at or before where it lies: rows in order, each
+  // moved before its margins are cleared, overwrite nothing not yet moved).
+  unsigned char* const packed = this->RowBytes.data();
   for (int j = 0; j < ch; ++j)
   {
     // Outside a row's own extent the pixels are empty.
-    unsigned char* dst = &this->Bytes[4 * static_cast<size_t>(j) * cw];
+    unsigned char* dst = packed + 4 * static_cast<size_t>(j) * cw;
     const int lo = rowLo[j + y0], hi = rowHi[j + y0];
-    std::fill(dst, dst + 4 * cw, static_cast<unsigned char>(0));
     if (hi >= lo)
     {
-      const unsigned char* row = this->RowBytes.data() + 4 * static_cast<size_t>(j + y0) * w;
-      std::copy(row + 4 * lo, row + 4 * (hi + 1), dst + 4 * (lo - x0));
+      const unsigned char* row = packed + 4 * static_cast<size_t>(j + y0) * w;
+      std::memmove(dst + 4 * (lo - x0), row + 4 * lo, 4 * static_cast<size_t>(hi - lo + 1));
+      std::fill(dst, dst + 4 * (lo - x0), static_cast<unsigned char>(0));
+      std::fill(dst + 4 * (hi - x0 + 1), dst + 4 * cw, static_cast<unsigned char>(0));
+    }
+    else
+    {
+      std::fill(dst, dst + 4 * cw, static_cast<unsigned char>(0));
     }
   }
 
@@ -214,7 +223,7 @@ void vtkCompositionNetworkVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   state->vtkglDepthMask(GL_FALSE);
   state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glwin->DrawPixels(origin[0] + x0, origin[1] + y0, origin[0] + x1, origin[1] + y1, 4,
-    VTK_UNSIGNED_CHAR, this->Bytes.data());
+    VTK_UNSIGNED_CHAR, packed);
 }
 
 void vtkCompositionNetworkVolumeMapper::ReleaseGraphicsResources(vtkWindow*) {}

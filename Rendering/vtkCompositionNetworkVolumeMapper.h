@@ -92,7 +92,7 @@ private:
   std::unique_ptr<tetflow::VolumeRenderEngine> Engine;
   vtkTetrahedralMeshPreprocessor* Preprocessor;
   std::vector<float> Image, Depth;
-  std::vector<unsigned char> Bytes, RowBytes;
+  std::vector<unsigned char> RowBytes;  // the 8-bit image, then its covered rectangle packed
   std::string SortNameCache, ArrayKey;
 
   vtkCompositionNetworkVolumeMapper(const vtkCompositionNetworkVolumeMapper&) = delete;
