@@ -97,7 +97,7 @@ with tempfile.TemporaryDirectory() as tmp:
     bench = os.path.join(tmp, "bench.json")
     spx = os.path.join(DATA, "spx", "spx.off")
     rc, so, se = tetflow("bench", spx, "--mappers", "tetflow,raycast", "--frames", "1", "--size", "64x64",
-                         "--json", bench)
+                         "--rounds", "2", "--json", bench)
     check(rc == 0, "bench runs TetFlow and the ray caster side by side (%s)" % se.strip()[-200:])
     if rc == 0:
         row = json.load(open(bench))["results"][0]
@@ -110,8 +110,14 @@ with tempfile.TemporaryDirectory() as tmp:
                                                                        ours["preprocessed_bytes_per_tet"]))
         check(row["multisamples"] == 0 and row["window_seconds_per_frame"] > 0,
               "bench: the window's multisamples and its own time a frame")
+        check(row["rounds"] == 2 and len(ours["rounds_seconds_per_frame"]) == 2
+              and ours["seconds_per_frame"] == min(ours["rounds_seconds_per_frame"])
+              and theirs["time_vs_tetflow"] == theirs["seconds_per_frame"] / ours["seconds_per_frame"],
+              "bench --rounds: each mapper's best round, the ratios between best rounds")
     rc, so, se = tetflow("bench", spx, "--multisamples", "-1")
     check(rc == 2 and se.startswith("tetflow: error:") and "multisamples" in se, "bench: bad --multisamples")
+    rc, so, se = tetflow("bench", spx, "--rounds", "0")
+    check(rc == 2 and se.startswith("tetflow: error:") and "rounds" in se, "bench: bad --rounds")
     rc, so, se = tetflow("bench", spx, "--boards", "1,4", "--frames", "1", "--size", "64x64", "--json", bench)
     check(rc == 0, "bench --boards runs (%s)" % se.strip()[-200:])
     if rc == 0:

@@ -326,6 +326,8 @@ def cmd_bench(args):
     from .scene import make_property
     if args.frames < 1 or args.frames > 1000:
         raise TetFlowError("--frames must be between 1 and 1000, not %d" % args.frames)
+    if args.rounds < 1 or args.rounds > 100:
+        raise TetFlowError("--rounds must be between 1 and 100, not %d" % args.rounds)
     if args.multisamples < 0 or args.multisamples > 64:
         raise TetFlowError("--multisamples must be between 0 and 64, not %d" % args.multisamples)
     kinds = [k.strip() for k in args.mappers.split(",") if k.strip()]
@@ -374,9 +376,19 @@ def cmd_bench(args):
         prop = make_property(arr.GetRange(), None, None, diag / 10.0)
         n = tets.GetNumberOfCells()
         row = {"dataset": label, "tetrahedra": n, "size": list(args.size), "multisamples": args.multisamples,
-               "window_seconds_per_frame": window_seconds(args.size, args.multisamples, 10), "mappers": {}}
+               "window_seconds_per_frame": window_seconds(args.size, args.multisamples, 10), "rounds": args.rounds,
+               "mappers": {}}
+        # Rounds alternate the mappers, so that a slow spell of the machine
+        # does not fall on one of them only; each mapper's best round (its
+        # mean over the views) is the one reported, the rounds' mean beside.
+        rounds = {kind: [] for kind in kinds}
+        for _ in range(args.rounds):
+            for kind in kinds:
+                rounds[kind].append(time_mapper(kind, tets, prop, args.size, args.frames, args.multisamples))
         for kind in kinds:
-            r = time_mapper(kind, tets, prop, args.size, args.frames, args.multisamples)
+            r = min(rounds[kind], key=lambda x: x["seconds_per_frame"])
+            r["rounds_seconds_per_frame"] = [x["seconds_per_frame"] for x in rounds[kind]]
+            r["mean_of_rounds"] = sum(r["rounds_seconds_per_frame"]) / len(rounds[kind])
             r["tets_per_second"] = n / r["seconds_per_frame"]
             row["mappers"][kind] = r
         base = row["mappers"].get("tetflow")
@@ -392,9 +404,9 @@ def cmd_bench(args):
 
 
 def print_row(row):
-    print("%s: %d tetrahedra at %dx%d (window alone %.1f ms a frame, %d multisamples)" % (
+    print("%s: %d tetrahedra at %dx%d (window alone %.1f ms a frame, %d multisamples%s)" % (
         row["dataset"], row["tetrahedra"], row["size"][0], row["size"][1], 1e3 * row["window_seconds_per_frame"],
-        row["multisamples"]))
+        row["multisamples"], ", best of %d rounds" % row["rounds"] if row["rounds"] > 1 else ""))
     print("  %-10s %12s %14s %16s %10s %16s" % ("mapper", "s/frame", "x TetFlow time", "tets/s", "frags/tet",
                                                "bytes/tet"))
     for kind, r in row["mappers"].items():
