@@ -70,7 +70,7 @@ bool PreparedMesh::Build(vtkDataSet* input, vtkDataArray* scalars, std::string& 
     this->CentroidCache.clear();
     this->GradientCache.clear();
     this->NeighborCache.clear();
-    this->NeighborFaceCache.clear();
+    this->InteriorFaceCache.clear();
     this->ViolationCache = -1;
   }
   if (!input)
@@ -439,7 +439,7 @@ size_t PreparedMesh::MemoryBytes() const
 {
   std::lock_guard<std::mutex> guard(this->Lock);
   return VectorBytes(this->Points, this->Tets, this->CellIds, this->Scalars, this->SphereCache,
-    this->CentroidCache, this->GradientCache, this->NeighborCache, this->NeighborFaceCache, this->BoundaryFaceCache, this->GapFaceCache);
+    this->CentroidCache, this->GradientCache, this->NeighborCache, this->InteriorFaceCache, this->BoundaryFaceCache, this->GapFaceCache);
 }
 
 const std::vector<int32_t>& PreparedMesh::Neighbors() const
@@ -495,7 +495,7 @@ const std::vector<int32_t>& PreparedMesh::Neighbors() const
     }
     i = j;
   }
-  this->NeighborFaceCache.assign(4 * n, 255);
+  this->InteriorFaceCache.assign(4 * n, 255);
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType t = begin; t < end; ++t)
     {
@@ -504,10 +504,25 @@ const std::vector<int32_t>& PreparedMesh::Neighbors() const
         const int32_t u = this->NeighborCache[4 * t + k];
         for (int kk = 0; u >= 0 && kk < 4; ++kk)
         {
-          if (this->NeighborCache[4 * u + kk] == t)
+          if (this->NeighborCache[4 * u + kk] != t)
           {
-            this->NeighborFaceCache[4 * t + k] = static_cast<uint8_t>(kk);
+            continue;
           }
+          uint8_t code = static_cast<uint8_t>(kk);
+          if (u > t)
+          {
+            const int32_t* v = &this->Tets[4 * t];
+            double nrm[3];
+            const double* a;
+            FaceNormal(this->Points.data(), v, k, nrm, a);
+            auto sideOf = [&](const double* o) {
+              const double d = nrm[0] * (o[0] - a[0]) + nrm[1] * (o[1] - a[1]) + nrm[2] * (o[2] - a[2]);
+              return d > 0.0 ? FaceSidePositive : (d < 0.0 ? FaceSideNegative : 0);
+            };
+            code = static_cast<uint8_t>(code | sideOf(&this->Points[3 * v[k]]) << 2 |
+              sideOf(&this->Points[3 * this->Tets[4 * u + kk]]) << 4);
+          }
+          this->InteriorFaceCache[4 * t + k] = code;
         }
       }
     }
@@ -576,11 +591,11 @@ const std::vector<int32_t>& PreparedMesh::GapFaces() const
   return this->GapFaceCache;
 }
 
-const std::vector<uint8_t>& PreparedMesh::NeighborFaces() const
+const std::vector<uint8_t>& PreparedMesh::InteriorFaces() const
 {
   this->Neighbors();
   std::lock_guard<std::mutex> guard(this->Lock);
-  return this->NeighborFaceCache;
+  return this->InteriorFaceCache;
 }
 
 vtkIdType PreparedMesh::DelaunayViolations() const

@@ -57,9 +57,29 @@ struct PreparedMesh
   /** Neighbour across the face opposite vertex k (4 per tet), -1 on the
    *  boundary or where more than two tetrahedra share a face. */
   const std::vector<int32_t>& Neighbors() const;
-  /** For each face (4 per tet) with a neighbour, which face of the
-   *  neighbour it is (0..3); 255 without one. */
-  const std::vector<uint8_t>& NeighborFaces() const;
+  /** For each face (4 per tet) with a neighbour: bits 0-1, which face of
+   *  the neighbour it is; for the tet of lower index of the two, bits 2-3
+   *  and 4-5, the side of the face's plane, as this tet's vertex order
+   *  orients it (FaceNormal), that this tet's and the neighbour's opposite
+   *  vertex lie on (FaceSidePositive, FaceSideNegative, or 0 on the plane):
+   *  view-independent, so the topological sort does not recompute them each
+   *  frame.  255 without a neighbour. */
+  const std::vector<uint8_t>& InteriorFaces() const;
+  static constexpr int FaceSidePositive = 1, FaceSideNegative = 2;
+  /** The normal of face k (opposite vertex k) of tet v (4 vertex ids),
+   *  from its vertices k+1, k+2, k+3 (mod 4), not normalized; a, the first
+   *  of them. */
+  static void FaceNormal(const double* points, const int32_t* v, int k, double nrm[3], const double*& a)
+  {
+    a = &points[3 * v[(k + 1) % 4]];
+    const double* b = &points[3 * v[(k + 2) % 4]];
+    const double* c = &points[3 * v[(k + 3) % 4]];
+    const double ab[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double ac[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    nrm[0] = ab[1] * ac[2] - ab[2] * ac[1];
+    nrm[1] = ab[2] * ac[0] - ab[0] * ac[2];
+    nrm[2] = ab[0] * ac[1] - ab[1] * ac[0];
+  }
   /** The faces without a neighbour, each as 4 * tet + the opposite vertex,
    *  in increasing order. */
   const std::vector<int32_t>& BoundaryFaces() const;
@@ -82,7 +102,7 @@ private:
   mutable std::vector<double> CentroidCache;
   mutable std::vector<float> GradientCache;
   mutable std::vector<int32_t> NeighborCache;
-  mutable std::vector<uint8_t> NeighborFaceCache;
+  mutable std::vector<uint8_t> InteriorFaceCache;
   mutable std::vector<int32_t> BoundaryFaceCache;
   mutable std::vector<int32_t> GapFaceCache;
   mutable vtkIdType ViolationCache = -1;

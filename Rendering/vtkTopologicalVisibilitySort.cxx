@@ -129,7 +129,7 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
 {
   const vtkIdType n = mesh.NumberOfTets;
   const std::vector<int32_t>& nb = mesh.Neighbors();
-  const std::vector<uint8_t>& mirror = mesh.NeighborFaces();
+  const std::vector<uint8_t>& faces = mesh.InteriorFaces();
   this->KahnCells.resize(n);
   this->Side.resize(4 * n);
   KahnCell* cells = this->KahnCells.data();
@@ -138,7 +138,10 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
   // side of it as seen from a tetrahedron (the neighbour is in front) or
   // the inner side (the neighbour is behind)?  Each face's plane and the
   // eye's side of it are evaluated once, by the tetrahedron of lower index,
-  // for both (no spurious two-cycles from rounding).
+  // for both (no spurious two-cycles from rounding); which side of the
+  // plane each one's opposite vertex lies on, which orients the sides, does
+  // not depend on the view (PreparedMesh::InteriorFaces).
+  using tetflow::PreparedMesh;
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType t = begin; t < end; ++t)
     {
@@ -150,13 +153,9 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
         {
           continue;  // boundary, or the neighbour's to evaluate
         }
-        const double* a = &mesh.Points[3 * v[(k + 1) % 4]];
-        const double* b = &mesh.Points[3 * v[(k + 2) % 4]];
-        const double* c = &mesh.Points[3 * v[(k + 3) % 4]];
-        const double ab[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-        const double ac[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-        const double nrm[3] = { ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2],
-          ab[0] * ac[1] - ab[1] * ac[0] };
+        double nrm[3];
+        const double* a;
+        PreparedMesh::FaceNormal(mesh.Points.data(), v, k, nrm, a);
         double eyeSide;
         if (view.Parallel)
         {
@@ -172,15 +171,15 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
         // (> 0: the eye is on the outer side of the face as that
         // tetrahedron sees it).  Folded cells, both on one side of their
         // face, then see each other in front: a cycle, broken below.
-        auto sideFrom = [&](const double* o) {
-          const double opposite =
-            nrm[0] * (o[0] - a[0]) + nrm[1] * (o[1] - a[1]) + nrm[2] * (o[2] - a[2]);
-          const double side = opposite > 0.0 ? -eyeSide : (opposite < 0.0 ? eyeSide : 0.0);
+        auto sideFrom = [eyeSide](int opposite) {
+          const double side = opposite == PreparedMesh::FaceSidePositive
+            ? -eyeSide
+            : (opposite == PreparedMesh::FaceSideNegative ? eyeSide : 0.0);
           return static_cast<int8_t>(side > 0.0 ? 1 : (side < 0.0 ? -1 : 0));
         };
-        const int kk = mirror[4 * t + k];
-        this->Side[4 * t + k] = sideFrom(&mesh.Points[3 * v[k]]);
-        this->Side[4 * u + kk] = sideFrom(&mesh.Points[3 * mesh.Tets[4 * u + kk]]);
+        const uint8_t code = faces[4 * t + k];
+        this->Side[4 * t + k] = sideFrom((code >> 2) & 3);
+        this->Side[4 * u + (code & 3)] = sideFrom((code >> 4) & 3);
       }
     }
   });
