@@ -97,15 +97,13 @@ struct TileContext
 // triangles, and integrates what their thick-vertex interpolation
 // approximates; the classes and triangle counts are the frame's statistics
 // and the performance model's input.
-int ProjectionClass(const Vec2 q[4])
+int ClassOfFaceAreas(const double area[4])
 {
-  const double area[4] = { Orient(q[1], q[2], q[3]), -Orient(q[0], q[2], q[3]), Orient(q[0], q[1], q[3]),
-    -Orient(q[0], q[1], q[2]) };
   int positive = 0, negative = 0;
-  for (const double a : area)
+  for (int f = 0; f < 4; ++f)
   {
-    positive += a > 0.0;
-    negative += a < 0.0;
+    positive += area[f] > 0.0;
+    negative += area[f] < 0.0;
   }
   if (positive == 0 || negative == 0)
   {
@@ -121,6 +119,100 @@ int ProjectionClass(const Vec2 q[4])
       return 4;
   }
 }
+
+int ProjectionClass(const Vec2 q[4])
+{
+  const double area[4] = { Orient(q[1], q[2], q[3]), -Orient(q[0], q[2], q[3]), Orient(q[0], q[1], q[3]),
+    -Orient(q[0], q[1], q[2]) };
+  return ClassOfFaceAreas(area);
+}
+
+#ifdef TETFLOW_AVX2_PATH
+// Orient of vertices a, b, c, four tetrahedra at once (x[k], y[k]: vertex
+// k's projection in each lane), with Orient's operations.
+TETFLOW_AVX2 inline __m256d Orient4(const __m256d* x, const __m256d* y, int a, int b, int c)
+{
+  return _mm256_sub_pd(_mm256_mul_pd(_mm256_sub_pd(x[b], x[a]), _mm256_sub_pd(y[c], y[a])),
+    _mm256_mul_pd(_mm256_sub_pd(y[b], y[a]), _mm256_sub_pd(x[c], x[a])));
+}
+
+// The pixel boxes and classes of four tetrahedra (tets[0..3]) none of whose
+// vertices lies behind the near plane, lane by lane the operations of the
+// scalar loop (pixelBoxes in Render): the same boxes and classes.  Returns
+// false, having written nothing, if a vertex lies behind the near plane or
+// its projection is NaN (overflowed view arithmetic, where the scalar
+// loop's min and max skip it and the vector ones would not).
+TETFLOW_AVX2 bool PixelBoxesFour(const int32_t* tets, const double* screen, const float* nearClip,
+  const float* farClip, int width, int height, int16_t* boxes, uint8_t* clipped, int classOf[4])
+{
+  __m256d x[4], y[4];
+  __m128i beyondFar = _mm_setzero_si128();
+  const __m128 zero = _mm_setzero_ps();
+  for (int k = 0; k < 4; ++k)
+  {
+    const __m128i v = _mm_setr_epi32(tets[k], tets[4 + k], tets[8 + k], tets[12 + k]);
+    if (_mm_movemask_ps(_mm_cmplt_ps(_mm_i32gather_ps(nearClip, v, 4), zero)))
+    {
+      return false;
+    }
+    beyondFar = _mm_sub_epi32(beyondFar, _mm_castps_si128(_mm_cmplt_ps(_mm_i32gather_ps(farClip, v, 4), zero)));
+    const __m128i twice = _mm_add_epi32(v, v);
+    x[k] = _mm256_i32gather_pd(screen, twice, 8);
+    y[k] = _mm256_i32gather_pd(screen + 1, twice, 8);
+    if (_mm256_movemask_pd(_mm256_cmp_pd(x[k], y[k], _CMP_UNORD_Q)))
+    {
+      return false;
+    }
+  }
+  const __m256d lx = _mm256_min_pd(_mm256_min_pd(x[0], x[1]), _mm256_min_pd(x[2], x[3]));
+  const __m256d ly = _mm256_min_pd(_mm256_min_pd(y[0], y[1]), _mm256_min_pd(y[2], y[3]));
+  const __m256d hx = _mm256_max_pd(_mm256_max_pd(x[0], x[1]), _mm256_max_pd(x[2], x[3]));
+  const __m256d hy = _mm256_max_pd(_mm256_max_pd(y[0], y[1]), _mm256_max_pd(y[2], y[3]));
+  const __m256d x0 = _mm256_ceil_pd(lx), y0 = _mm256_ceil_pd(ly);
+  const __m256d x1 = _mm256_floor_pd(hx), y1 = _mm256_floor_pd(hy);
+  const __m256d zeroD = _mm256_setzero_pd();
+  const __m256d right = _mm256_set1_pd(width - 1), top = _mm256_set1_pd(height - 1);
+  const __m256d empty = _mm256_or_pd(_mm256_or_pd(_mm256_cmp_pd(x0, x1, _CMP_GT_OQ), _mm256_cmp_pd(y0, y1, _CMP_GT_OQ)),
+    _mm256_or_pd(_mm256_or_pd(_mm256_cmp_pd(x1, zeroD, _CMP_LT_OQ), _mm256_cmp_pd(y1, zeroD, _CMP_LT_OQ)),
+      _mm256_or_pd(_mm256_cmp_pd(x0, right, _CMP_GT_OQ), _mm256_cmp_pd(y0, top, _CMP_GT_OQ))));
+  alignas(16) int32_t bx0[4], by0[4], bx1[4], by1[4], far[4];
+  _mm_store_si128(reinterpret_cast<__m128i*>(bx0), _mm256_cvttpd_epi32(_mm256_max_pd(zeroD, x0)));
+  _mm_store_si128(reinterpret_cast<__m128i*>(by0), _mm256_cvttpd_epi32(_mm256_max_pd(zeroD, y0)));
+  _mm_store_si128(reinterpret_cast<__m128i*>(bx1), _mm256_cvttpd_epi32(_mm256_min_pd(right, x1)));
+  _mm_store_si128(reinterpret_cast<__m128i*>(by1), _mm256_cvttpd_epi32(_mm256_min_pd(top, y1)));
+  _mm_store_si128(reinterpret_cast<__m128i*>(far), beyondFar);
+  // The four faces' projected areas, as ProjectionClass computes them.
+  const __m256d minus = _mm256_set1_pd(-0.0);
+  alignas(32) double area[4][4];
+  _mm256_store_pd(area[0], Orient4(x, y, 1, 2, 3));
+  _mm256_store_pd(area[1], _mm256_xor_pd(Orient4(x, y, 0, 2, 3), minus));
+  _mm256_store_pd(area[2], Orient4(x, y, 0, 1, 3));
+  _mm256_store_pd(area[3], _mm256_xor_pd(Orient4(x, y, 0, 1, 2), minus));
+  const int emptyLanes = _mm256_movemask_pd(empty);
+  for (int lane = 0; lane < 4; ++lane)
+  {
+    int16_t* box = boxes + 4 * lane;
+    box[0] = -1;
+    classOf[lane] = -1;
+    if (far[lane] == 4)
+    {
+      continue;
+    }
+    clipped[lane] = 0;
+    if (emptyLanes & (1 << lane))
+    {
+      continue;
+    }
+    box[0] = static_cast<int16_t>(bx0[lane]);
+    box[1] = static_cast<int16_t>(by0[lane]);
+    box[2] = static_cast<int16_t>(bx1[lane]);
+    box[3] = static_cast<int16_t>(by1[lane]);
+    const double a[4] = { area[0][lane], area[1][lane], area[2][lane], area[3][lane] };
+    classOf[lane] = ClassOfFaceAreas(a);
+  }
+  return true;
+}
+#endif
 
 // An item of a tile: a tetrahedron and its pixel rectangle within the tile.
 struct ItemSetup
@@ -782,9 +874,30 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
   this->PixelBox.resize(4 * nt);
   this->Clipped.resize(nt);
   // The classes are tallied here too (also independent of the order).
+  static const int trianglesOfClass[5] = { 0, 3, 4, 2, 1 };
+  const bool vectorBoxes = UsesAVX2();
   auto pixelBoxes = [&](vtkIdType b, vtkIdType e, ClassTally& tally) {
     for (vtkIdType t = b; t < e; ++t)
     {
+#ifdef TETFLOW_AVX2_PATH
+      // Four at a time where none crosses the near plane.
+      int classOf[4];
+      if (vectorBoxes && t % 4 == 0 && t + 4 <= e &&
+        PixelBoxesFour(&mesh.Tets[4 * t], this->Screen.data(), this->NearClip.data(), this->FarClip.data(), width,
+          height, &this->PixelBox[4 * t], &this->Clipped[t], classOf))
+      {
+        for (int lane = 0; lane < 4; ++lane)
+        {
+          if (classOf[lane] >= 0)
+          {
+            ++tally.ClassCounts[classOf[lane]];
+            tally.Triangles += trianglesOfClass[classOf[lane]];
+          }
+        }
+        t += 3;
+        continue;
+      }
+#endif
       const int32_t* v = &mesh.Tets[4 * t];
       int16_t* box = &this->PixelBox[4 * t];
       box[0] = -1;
@@ -878,7 +991,6 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
       {
         q[k] = { this->Screen[2 * v[k]], this->Screen[2 * v[k] + 1] };
       }
-      static const int trianglesOfClass[5] = { 0, 3, 4, 2, 1 };
       const int cls = ProjectionClass(q);
       ++tally.ClassCounts[cls];
       tally.Triangles += trianglesOfClass[cls];
