@@ -501,6 +501,22 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
     std::vector<Hit>& hits = local.Local();
     for (vtkIdType b = begin; b < end; ++b)
     {
+      // The faces are scattered over the mesh's arrays: fetch ahead, the
+      // connectivity first, then the vertices' projections and positions.
+      if (b + 16 < end)
+      {
+        __builtin_prefetch(&mesh.Tets[4 * (boundary[b + 16] / 4)]);
+      }
+      if (b + 8 < end)
+      {
+        const int32_t* w = &mesh.Tets[4 * (boundary[b + 8] / 4)];
+        for (int m = 0; m < 4; ++m)
+        {
+          __builtin_prefetch(&this->Screen[2 * w[m]]);
+          __builtin_prefetch(&this->NearClip[w[m]]);
+          __builtin_prefetch(&mesh.Points[3 * w[m]]);
+        }
+      }
       const int32_t t = boundary[b] / 4, k = boundary[b] % 4;
       const int32_t* v = &mesh.Tets[4 * t];
       const int32_t f[3] = { v[(k + 1) % 4], v[(k + 2) % 4], v[(k + 3) % 4] };
@@ -518,10 +534,6 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
       {
         continue;
       }
-      double nc[3], dc[3];
-      FacePlaneOf<double>(&mesh.Points[3 * f[0]], &mesh.Points[3 * f[1]], &mesh.Points[3 * f[2]],
-        &mesh.Points[3 * v[k]], rf, nc, dc);
-      const Affine num{ nc[0], nc[1], nc[2] }, den{ dc[0], dc[1], dc[2] };
       if (area < 0.0)
       {
         std::swap(q[1], q[2]);
@@ -530,6 +542,14 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
       const int x1 = std::min(width - 1, static_cast<int>(std::floor(std::max({ q[0].X, q[1].X, q[2].X }))));
       const int y0 = std::max(0, static_cast<int>(std::ceil(std::min({ q[0].Y, q[1].Y, q[2].Y }))));
       const int y1 = std::min(height - 1, static_cast<int>(std::floor(std::max({ q[0].Y, q[1].Y, q[2].Y }))));
+      if (x0 > x1 || y0 > y1)
+      {
+        continue;  // covers no pixel centre: no plane needed
+      }
+      double nc[3], dc[3];
+      FacePlaneOf<double>(&mesh.Points[3 * f[0]], &mesh.Points[3 * f[1]], &mesh.Points[3 * f[2]],
+        &mesh.Points[3 * v[k]], rf, nc, dc);
+      const Affine num{ nc[0], nc[1], nc[2] }, den{ dc[0], dc[1], dc[2] };
       for (int j = y0; j <= y1; ++j)
       {
         for (int i = x0; i <= x1; ++i)
