@@ -82,3 +82,9 @@ add_executable(TestTransferFunction Cxx/TestTransferFunction.cxx)
 target_include_directories(TestTransferFunction PRIVATE "${CMAKE_SOURCE_DIR}/Rendering")
 target_link_libraries(TestTransferFunction PRIVATE TetFlow::Rendering VTK::RenderingCore)
 add_test(NAME Cxx.TransferFunction COMMAND TestTransferFunction)
+
+# C++ unit test of the view-independent face sides the topological sort reads.
+add_executable(TestInteriorFaces Cxx/TestInteriorFaces.cxx)
+target_include_directories(TestInteriorFaces PRIVATE "${CMAKE_SOURCE_DIR}/Rendering")
+target_link_libraries(TestInteriorFaces PRIVATE TetFlow::Rendering VTK::FiltersCore VTK::CommonDataModel)
+add_test(NAME Cxx.InteriorFaces COMMAND TestInteriorFaces)
