@@ -63,6 +63,7 @@ tetflow_python_test(Python.ParaViewPlugin TestParaViewPlugin.py)
 tetflow_python_test(Python.MPI TestMPI.py)
 tetflow_python_test(Python.HostileInput TestHostileInput.py)
 tetflow_python_test(Python.ExampleSurfacesAndVolume TestSurfacesAndVolumeExample.py)
+tetflow_python_test(Python.ScalarAndVectorPaths TestScalarAndVectorPaths.py)
 tetflow_python_test(Python.RendererInvarianceSPX TestRendererInvariance.py spx)
 tetflow_python_test(Python.RendererInvarianceOxygenPost TestRendererInvariance.py post)
 
