@@ -83,18 +83,24 @@ struct RankQueue
 // the push).  Any order that the relations allow is exact; depth decides
 // only where they say nothing (rays through an edge or a vertex, where no
 // face is crossed), and there a bucket's resolution is enough.  No sort of
-// the keys: the ranks cost a radix sort a frame.
+// the keys: the ranks cost a radix sort a frame.  The nearest non-empty
+// bucket is kept while it stays non-empty (a push below it takes its
+// place), so that the bitmap is descended only when it empties: Kahn's
+// loop waits on that descent's chain of loads.
 template <typename Cell>
 struct DepthQueue
 {
   RankQueue Buckets;
   std::vector<int32_t>& Head;
   Cell* Cells;
+  uint32_t Nearest = NoBucket;  // the nearest non-empty bucket, or NoBucket: find it
+  static constexpr uint32_t NoBucket = UINT32_MAX;
 
   void Reset(size_t buckets)
   {
     Buckets.Reset(buckets);
     Head.assign(buckets, -1);
+    this->Nearest = NoBucket;
   }
   void Push(int32_t cell)
   {
@@ -102,14 +108,16 @@ struct DepthQueue
     if (Head[b] < 0)
     {
       Buckets.Push(b);
+      // (Unknown stays unknown: the bitmap holds b now.)
+      this->Nearest = this->Nearest != NoBucket && b < this->Nearest ? b : this->Nearest;
     }
     Cells[cell].Link = Head[b];
     Head[b] = cell;
   }
   bool Pop(int32_t& cell)
   {
-    uint32_t b;
-    if (!Buckets.Peek(b))
+    uint32_t b = this->Nearest;
+    if (b == NoBucket && !Buckets.Peek(b))
     {
       return false;
     }
@@ -118,7 +126,9 @@ struct DepthQueue
     if (Head[b] < 0)
     {
       Buckets.Remove(b);
+      b = NoBucket;
     }
+    this->Nearest = b;
     return true;
   }
 };
@@ -375,14 +385,16 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
       if (cell.Behind & (1u << k))
       {
         KahnCell& u = cells[cell.Neighbor[k]];
+        // u is emitted soon (it is just behind t): fetch its neighbours,
+        // which its emission decrements, while its other cells in front
+        // are emitted.
+        for (int m = 0; m < 4; ++m)
+        {
+          __builtin_prefetch(&cells[std::max(0, u.Neighbor[m])]);
+        }
         if (--u.InDegree == 0 && !(u.Flags & Done))
         {
           ready.Push(cell.Neighbor[k]);
-          // u is emitted soon (it is just behind t): fetch its neighbours.
-          for (int m = 0; m < 4; ++m)
-          {
-            __builtin_prefetch(&cells[std::max(0, u.Neighbor[m])]);
-          }
         }
       }
     }
