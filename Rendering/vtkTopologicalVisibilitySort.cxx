@@ -142,6 +142,7 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
   const std::vector<uint8_t>& faces = mesh.InteriorFaces();
   this->KahnCells.resize(n);
   this->Side.resize(4 * n);
+  this->Source.resize(n);
   KahnCell* cells = this->KahnCells.data();
 
   // Classify each interior face for this view: is the eye on the outer
@@ -228,6 +229,7 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
       cell.InDegree = front;
       cell.Behind = static_cast<uint8_t>(behind | (inFront << 4));
       cell.Flags = 0;
+      this->Source[t] = front == 0;
     }
   });
 
@@ -264,9 +266,12 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
   // misses.
   DepthQueue<KahnCell> ready{ RankQueue{ this->ReadyBits }, this->ReadyHead, cells };
   ready.Reset(buckets);
+  // (Found from the bytes of Source, not from the records' 28: the
+  // serial loop waits on this pass.  A ray constraint may have given one
+  // an in-degree.)
   for (vtkIdType t = 0; t < n; ++t)
   {
-    if (cells[t].InDegree == 0)
+    if (this->Source[t] && cells[t].InDegree == 0)
     {
       ready.Push(static_cast<int32_t>(t));
     }
@@ -420,7 +425,7 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
 
 size_t vtkTopologicalVisibilitySort::MemoryBytes() const
 {
-  size_t bytes = this->Superclass::MemoryBytes() + tetflow::VectorBytes(this->KahnCells, this->Side, this->Keys,
+  size_t bytes = this->Superclass::MemoryBytes() + tetflow::VectorBytes(this->KahnCells, this->Side, this->Source, this->Keys,
     this->ByKey, this->Visit, this->ExtraByFirst, this->ExtraBySecond, this->ReadyHead);
   for (const auto& level : this->ReadyBits)
   {
