@@ -143,13 +143,16 @@ TETFLOW_AVX2 inline Lanes4 Abs(Lanes4 x)
 {
   return _mm256_andnot_pd(_mm256_set1_pd(-0.0), x.V);
 }
+// maxpd(x, y) is x > y ? x : y, y if either is NaN: with the operands
+// swapped, exactly the double Max (and minpd the double Min), in one
+// instruction instead of a compare and a blend.
 TETFLOW_AVX2 inline Lanes4 Max(Lanes4 a, Lanes4 b)
 {
-  return _mm256_blendv_pd(a.V, b.V, _mm256_cmp_pd(a.V, b.V, _CMP_LT_OQ));
+  return _mm256_max_pd(b.V, a.V);
 }
 TETFLOW_AVX2 inline Lanes4 Min(Lanes4 a, Lanes4 b)
 {
-  return _mm256_blendv_pd(a.V, b.V, _mm256_cmp_pd(b.V, a.V, _CMP_LT_OQ));
+  return _mm256_min_pd(b.V, a.V);
 }
 TETFLOW_AVX2 inline Lanes4 Or(Lanes4 a, Lanes4 b)
 {
