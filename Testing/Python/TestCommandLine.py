@@ -114,6 +114,16 @@ with tempfile.TemporaryDirectory() as tmp:
               and ours["seconds_per_frame"] == min(ours["rounds_seconds_per_frame"])
               and theirs["time_vs_tetflow"] == theirs["seconds_per_frame"] / ours["seconds_per_frame"],
               "bench --rounds: each mapper's best round, the ratios between best rounds")
+    rc, so, se = tetflow("bench", spx, "--mappers", "tetflow,raycast", "--frames", "2", "--size", "64x64",
+                         "--rounds", "2", "--interleave", "--json", bench)
+    check(rc == 0, "bench --interleave runs (%s)" % se.strip()[-200:])
+    if rc == 0:
+        row = json.load(open(bench))["results"][0]
+        ours, theirs = row["mappers"]["tetflow"], row["mappers"]["raycast"]
+        check(row["interleaved"] and "frames interleaved" in so and ours["frames"] == 2 and theirs["frames"] == 2
+              and len(theirs["rounds_seconds_per_frame"]) == 2 and ours["fragments_per_tet"] > 0
+              and theirs["time_vs_tetflow"] == theirs["seconds_per_frame"] / ours["seconds_per_frame"],
+              "bench --interleave: every mapper's frames of each round, the ratios between best rounds")
     rc, so, se = tetflow("bench", spx, "--multisamples", "-1")
     check(rc == 2 and se.startswith("tetflow: error:") and "multisamples" in se, "bench: bad --multisamples")
     rc, so, se = tetflow("bench", spx, "--rounds", "0")

@@ -3,7 +3,8 @@ process, on the same meshes, transfer function, views and window size.
 
 Each mapper renders a warm-up frame (building its view-independent caches,
 not timed), then --frames frames, each from a new view (the camera turns
-by 360/frames degrees), timed around vtkRenderWindow::Render.  Reported:
+by 360/frames degrees), timed around vtkRenderWindow::Render; with
+--interleave, the mappers take turns frame by frame.  Reported:
 seconds per frame, the ratio of each VTK mapper's time to TetFlow's,
 tetrahedra per second, and TetFlow's fragments per tetrahedron and memory
 per tetrahedron beyond the input (the renderer's tables and buffers + step
@@ -108,52 +109,93 @@ def window_seconds(size, multisamples, frames):
     return seconds
 
 
-def time_mapper(kind, tets, prop, size, frames, multisamples=0):
-    """Seconds a frame of one mapper in an off-screen render window.  The
-    window has no multisampling unless asked (ParaView's default too): a
-    volume mapper draws one image, to which multisampling adds nothing but
-    the cost of resolving it, the same for every mapper (with Mesa's
-    software rasterizer ~7 ms a frame at 512x512)."""
-    import vtk
-    mapper = make_mapper(kind, tets)
-    vol = vtk.vtkVolume()
-    vol.SetMapper(mapper)
-    vol.SetProperty(prop)
-    ren = vtk.vtkRenderer()
-    ren.AddVolume(vol)
-    win = vtk.vtkRenderWindow()
-    win.SetOffScreenRendering(1)
-    win.SetMultiSamples(multisamples)
-    win.SetSize(*size)
-    win.AddRenderer(ren)
-    ren.ResetCamera()
-    cam = ren.GetActiveCamera()
-    cam.Azimuth(30)
-    cam.Elevation(20)
-    cam.OrthogonalizeViewUp()
-    cam.Zoom(1.3)
-    ren.ResetCameraClippingRange()
-    win.Render()  # warm-up: caches, not timed
-    times, fragments = [], 0
-    for _ in range(frames):
-        cam.Azimuth(360.0 / frames)
-        ren.ResetCameraClippingRange()
+class MapperWindow:
+    """One mapper in its own off-screen render window, warmed up (its
+    view-independent caches built, not timed), its frames timed one by one
+    around vtkRenderWindow::Render.  The window has no multisampling unless
+    asked (ParaView's default too): a volume mapper draws one image, to
+    which multisampling adds nothing but the cost of resolving it, the same
+    for every mapper (with Mesa's software rasterizer ~7 ms a frame at
+    512x512)."""
+
+    def __init__(self, kind, tets, prop, size, frames, multisamples=0):
+        import vtk
+        self.kind, self.tets, self.frames = kind, tets, frames
+        self.mapper = make_mapper(kind, tets)
+        vol = vtk.vtkVolume()
+        vol.SetMapper(self.mapper)
+        vol.SetProperty(prop)
+        self.ren = vtk.vtkRenderer()
+        self.ren.AddVolume(vol)
+        self.win = vtk.vtkRenderWindow()
+        self.win.SetOffScreenRendering(1)
+        self.win.SetMultiSamples(multisamples)
+        self.win.SetSize(*size)
+        self.win.AddRenderer(self.ren)
+        self.ren.ResetCamera()
+        self.cam = self.ren.GetActiveCamera()
+        self.cam.Azimuth(30)
+        self.cam.Elevation(20)
+        self.cam.OrthogonalizeViewUp()
+        self.cam.Zoom(1.3)
+        self.ren.ResetCameraClippingRange()
+        self.win.Render()  # warm-up: caches, not timed
+        self.times, self.fragments = [], 0
+
+    def frame(self):
+        """The next view (the camera turned by 360/frames degrees), timed."""
+        self.cam.Azimuth(360.0 / self.frames)
+        self.ren.ResetCameraClippingRange()
         t0 = time.perf_counter()
-        win.Render()
-        times.append(time.perf_counter() - t0)
-        if kind == "tetflow":
-            fragments += mapper.GetNumberOfFragments()
-    win.Finalize()
-    times.sort()
-    result = {"seconds_per_frame": sum(times) / len(times), "median_seconds": times[len(times) // 2],
-              "frames": frames}
-    if kind == "tetflow":
-        n = max(1, tets.GetNumberOfCells())
-        result["fragments_per_tet"] = fragments / frames / n
-        # Beyond the input: the renderer's tables and buffers, and step I's copy.
-        result["renderer_bytes_per_tet"] = mapper.GetRendererMemory() / n
-        result["preprocessed_bytes_per_tet"] = mapper.GetPreprocessedMeshMemory() / n
-    return result
+        self.win.Render()
+        self.times.append(time.perf_counter() - t0)
+        if self.kind == "tetflow":
+            self.fragments += self.mapper.GetNumberOfFragments()
+
+    def result(self):
+        """The frames timed since the last result, summed up (and forgotten)."""
+        times = sorted(self.times)
+        result = {"seconds_per_frame": sum(times) / len(times), "median_seconds": times[len(times) // 2],
+                  "frames": len(times)}
+        if self.kind == "tetflow":
+            n = max(1, self.tets.GetNumberOfCells())
+            result["fragments_per_tet"] = self.fragments / len(times) / n
+            # Beyond the input: the renderer's tables and buffers, and step I's copy.
+            result["renderer_bytes_per_tet"] = self.mapper.GetRendererMemory() / n
+            result["preprocessed_bytes_per_tet"] = self.mapper.GetPreprocessedMeshMemory() / n
+        self.times, self.fragments = [], 0
+        return result
+
+    def close(self):
+        self.win.Finalize()
+
+
+def time_mapper(kind, tets, prop, size, frames, multisamples=0):
+    """Seconds a frame of one mapper in an off-screen render window (its
+    frames one after the other)."""
+    w = MapperWindow(kind, tets, prop, size, frames, multisamples)
+    for _ in range(frames):
+        w.frame()
+    w.close()
+    return w.result()
+
+
+def time_interleaved(kinds, tets, prop, size, frames, rounds, multisamples=0):
+    """Every mapper's rounds with their frames interleaved: each view
+    rendered by each mapper in turn (the first one changing from view to
+    view), so that the machine's drift in speed falls on all of them alike
+    even within a round.  Per mapper, its rounds' results."""
+    windows = [MapperWindow(kind, tets, prop, size, frames, multisamples) for kind in kinds]
+    out = {kind: [] for kind in kinds}
+    for _ in range(rounds):
+        for f in range(frames):
+            for k in range(len(windows)):
+                windows[(f + k) % len(windows)].frame()
+        for w in windows:
+            out[w.kind].append(w.result())
+    for w in windows:
+        w.close()
+    return out
 
 
 def boards_sweep(label, tets, prop, size, frames, boards_list, cost=1):
@@ -378,13 +420,18 @@ def cmd_bench(args):
         row = {"dataset": label, "tetrahedra": n, "size": list(args.size), "multisamples": args.multisamples,
                "window_seconds_per_frame": window_seconds(args.size, args.multisamples, 10), "rounds": args.rounds,
                "mappers": {}}
-        # Rounds alternate the mappers, so that a slow spell of the machine
-        # does not fall on one of them only; each mapper's best round (its
-        # mean over the views) is the one reported, the rounds' mean beside.
-        rounds = {kind: [] for kind in kinds}
-        for _ in range(args.rounds):
-            for kind in kinds:
-                rounds[kind].append(time_mapper(kind, tets, prop, args.size, args.frames, args.multisamples))
+        # Rounds alternate the mappers (or, interleaved, their frames), so
+        # that a slow spell of the machine does not fall on one of them
+        # only; each mapper's best round (its mean over the views) is the
+        # one reported, the rounds' mean beside.
+        row["interleaved"] = bool(args.interleave)
+        if args.interleave:
+            rounds = time_interleaved(kinds, tets, prop, args.size, args.frames, args.rounds, args.multisamples)
+        else:
+            rounds = {kind: [] for kind in kinds}
+            for _ in range(args.rounds):
+                for kind in kinds:
+                    rounds[kind].append(time_mapper(kind, tets, prop, args.size, args.frames, args.multisamples))
         for kind in kinds:
             r = min(rounds[kind], key=lambda x: x["seconds_per_frame"])
             r["rounds_seconds_per_frame"] = [x["seconds_per_frame"] for x in rounds[kind]]
@@ -406,7 +453,8 @@ def cmd_bench(args):
 def print_row(row):
     print("%s: %d tetrahedra at %dx%d (window alone %.1f ms a frame, %d multisamples%s)" % (
         row["dataset"], row["tetrahedra"], row["size"][0], row["size"][1], 1e3 * row["window_seconds_per_frame"],
-        row["multisamples"], ", best of %d rounds" % row["rounds"] if row["rounds"] > 1 else ""))
+        row["multisamples"], (", best of %d rounds" % row["rounds"] if row["rounds"] > 1 else "") +
+        (", frames interleaved" if row.get("interleaved") else "")))
     print("  %-10s %12s %14s %16s %10s %16s" % ("mapper", "s/frame", "x TetFlow time", "tets/s", "frags/tet",
                                                "bytes/tet"))
     for kind, r in row["mappers"].items():

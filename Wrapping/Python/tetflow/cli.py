@@ -502,6 +502,8 @@ def build_parser():
     b.add_argument("--mappers", default="tetflow,raycast,projected,zsweep")
     b.add_argument("--rounds", type=int, default=1,
                    help="time every mapper this many times, alternating, and report each one's best round")
+    b.add_argument("--interleave", action="store_true",
+                   help="the mappers take turns frame by frame (each view rendered by each in turn)")
     b.add_argument("--multisamples", type=int, default=0,
                    help="the render window's multisamples (default 0; VTK's windows default to 8)")
     b.add_argument("--json", help="write the results as JSON")
