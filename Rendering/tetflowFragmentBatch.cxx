@@ -57,6 +57,7 @@ struct FloatTables
   const int32_t* First;
   const float *Node, *Start, *Next, *Value[4], *Piece;
   float Origin, Scale, LastBucket;
+  int32_t LastInterval;
   explicit FloatTables(const TransferFunction& tf)
     : First(tf.BucketFirst.data())
     , Node(tf.BucketNodeF.data())
@@ -66,6 +67,7 @@ struct FloatTables
     , Origin(static_cast<float>(tf.X[0]))
     , Scale(static_cast<float>(tf.BucketScale))
     , LastBucket(static_cast<float>(tf.Bucket.size() - 1))
+    , LastInterval(static_cast<int32_t>(tf.PadStartF.size()) - 1)
   {
     for (int c = 0; c < 4; ++c)
     {
@@ -244,14 +246,23 @@ TETFLOW_AVX2 int SinglePieceIntegral8(const FloatTables& tf, __m256 sf, __m256 s
 
 // The fragments of eight lanes walked piece by piece (one linear piece of
 // the transfer function each, all lanes in step), each piece integrated
-// and composited front to back within its fragment.  Returns the lanes
-// left to the scalar code: a piece deeper than 2 (outside the series and
-// the Gauss-Legendre rule), or a float lookup in doubt.
+// and composited front to back within its fragment.  A lane still walking
+// at piece k is in interval i0 + k (up) or i0 - k (down), so each piece's
+// tables are read from that index, which does not wait on the previous
+// piece's crossing (-2 to -3 % of the flush in the replay, the same bits).
+// Returns the lanes left to the scalar code: a piece deeper than 2
+// (outside the series and the Gauss-Legendre rule), or a float lookup in
+// doubt.
 TETFLOW_AVX2 int Integrate8(const FloatTables& tf, __m256 sf, __m256 sb, __m256 length, __m256 acc[4])
 {
   const __m256 one = cf(1.0f), zero = _mm256_setzero_ps();
   const __m256 ds = _mm256_sub_ps(sb, sf);
   const __m256 up = _mm256_cmp_ps(ds, zero, _CMP_GT_OQ), down = _mm256_cmp_ps(ds, zero, _CMP_LT_OQ);
+  // The step from a piece's interval to the next (+1 up, -1 down), and
+  // where the node ending an up piece sits (one past its interval).
+  const __m256i step = _mm256_sub_epi32(_mm256_castps_si256(down), _mm256_castps_si256(up));
+  const __m256i upOne = _mm256_srli_epi32(_mm256_castps_si256(up), 31);
+  const __m256i lastInterval = _mm256_set1_epi32(tf.LastInterval);
   __m256 settled, start, above;
   __m256i index = Interval8(tf, sf, settled, start, above);
   // This interval: its start, start value and slope.
@@ -281,15 +292,11 @@ TETFLOW_AVX2 int Integrate8(const FloatTables& tf, __m256 sf, __m256 sb, __m256 
       next[c] = _mm256_fmadd_ps(_mm256_sub_ps(sb, start), slope[c], base[c]);
     }
     __m256 u1 = one;
-    __m256i nextIndex = index;
     if (_mm256_movemask_ps(cross))
     {
       const __m256 node = _mm256_blendv_ps(start, above, crossUp);
       u1 = _mm256_blendv_ps(one, _mm256_div_ps(_mm256_sub_ps(node, sf), _mm256_blendv_ps(one, ds, cross)), cross);
-      const __m256i stepUp = _mm256_castps_si256(_mm256_and_ps(cross, crossUp));      // -1 where stepping up
-      const __m256i stepDown = _mm256_castps_si256(_mm256_and_ps(cross, crossDown));  // -1 where down
-      nextIndex = _mm256_add_epi32(_mm256_sub_epi32(index, stepUp), stepDown);
-      const __m256i atNode = _mm256_max_epi32(index, nextIndex);
+      const __m256i atNode = _mm256_min_epi32(_mm256_add_epi32(index, upOne), lastInterval);
       for (int c = 0; c < 4; ++c)
       {
         next[c] = _mm256_blendv_ps(next[c], _mm256_i32gather_ps(tf.Value[c], atNode, 4), cross);
@@ -316,7 +323,9 @@ TETFLOW_AVX2 int Integrate8(const FloatTables& tf, __m256 sf, __m256 sb, __m256 
     {
       break;
     }
-    index = nextIndex;
+    // The next piece's interval (where a lane still walks, the one it
+    // crossed into; elsewhere any valid one).
+    index = _mm256_max_epi32(_mm256_setzero_si256(), _mm256_min_epi32(_mm256_add_epi32(index, step), lastInterval));
     u0 = u1;
     _mm256_store_si256(reinterpret_cast<__m256i*>(lanes), index);
     Pieces8(tf, lanes, base, slope);
