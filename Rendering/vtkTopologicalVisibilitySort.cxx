@@ -425,8 +425,8 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
 
 size_t vtkTopologicalVisibilitySort::MemoryBytes() const
 {
-  size_t bytes = this->Superclass::MemoryBytes() + tetflow::VectorBytes(this->KahnCells, this->Side, this->Source, this->Keys,
-    this->ByKey, this->Visit, this->ExtraByFirst, this->ExtraBySecond, this->ReadyHead);
+  size_t bytes = this->Superclass::MemoryBytes() + tetflow::VectorBytes(this->KahnCells, this->Side,
+    this->Source, this->Keys, this->ByKey, this->Visit, this->ExtraByFirst, this->ExtraBySecond, this->ReadyHead);
   for (const auto& level : this->ReadyBits)
   {
     bytes += tetflow::VectorBytes(level);
