@@ -495,12 +495,15 @@ const std::vector<int32_t>& PreparedMesh::Neighbors() const
     }
     i = j;
   }
-  this->InteriorFaceCache.assign(4 * n, 255);
+  this->InteriorFaceCache.assign(4 * n, NoNeighbor);
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType t = begin; t < end; ++t)
     {
+      const int32_t* v = &this->Tets[4 * t];
       for (int k = 0; k < 4; ++k)
       {
+        const int rank = (v[0] < v[k]) + (v[1] < v[k]) + (v[2] < v[k]) + (v[3] < v[k]);
+        uint8_t code = NoNeighbor;
         const int32_t u = this->NeighborCache[4 * t + k];
         for (int kk = 0; u >= 0 && kk < 4; ++kk)
         {
@@ -508,22 +511,15 @@ const std::vector<int32_t>& PreparedMesh::Neighbors() const
           {
             continue;
           }
-          uint8_t code = static_cast<uint8_t>(kk);
-          if (u > t)
-          {
-            const int32_t* v = &this->Tets[4 * t];
-            double nrm[3];
-            const double* a;
-            FaceNormal(this->Points.data(), v, k, nrm, a);
-            auto sideOf = [&](const double* o) {
-              const double d = nrm[0] * (o[0] - a[0]) + nrm[1] * (o[1] - a[1]) + nrm[2] * (o[2] - a[2]);
-              return d > 0.0 ? FaceSidePositive : (d < 0.0 ? FaceSideNegative : 0);
-            };
-            code = static_cast<uint8_t>(code | sideOf(&this->Points[3 * v[k]]) << 2 |
-              sideOf(&this->Points[3 * this->Tets[4 * u + kk]]) << 4);
-          }
-          this->InteriorFaceCache[4 * t + k] = code;
+          double p[4][3], nrm[3];
+          this->TetPoints(t, p);
+          const double* a = p[FaceNormal(p, v, k, nrm)];
+          const double* o = p[k];
+          const double d = nrm[0] * (o[0] - a[0]) + nrm[1] * (o[1] - a[1]) + nrm[2] * (o[2] - a[2]);
+          const int side = d > 0.0 ? FaceSidePositive : (d < 0.0 ? FaceSideNegative : 0);
+          code = static_cast<uint8_t>(kk | side << 2);
         }
+        this->InteriorFaceCache[4 * t + k] = static_cast<uint8_t>(code | rank << 6);
       }
     }
   });

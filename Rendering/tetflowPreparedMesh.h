@@ -8,6 +8,7 @@
 
 #include "vtkType.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <mutex>
 #include <string>
@@ -58,27 +59,47 @@ struct PreparedMesh
    *  boundary or where more than two tetrahedra share a face. */
   const std::vector<int32_t>& Neighbors() const;
   /** For each face (4 per tet) with a neighbour: bits 0-1, which face of
-   *  the neighbour it is; for the tet of lower index of the two, bits 2-3
-   *  and 4-5, the side of the face's plane, as this tet's vertex order
-   *  orients it (FaceNormal), that this tet's and the neighbour's opposite
-   *  vertex lie on (FaceSidePositive, FaceSideNegative, or 0 on the plane):
-   *  view-independent, so the topological sort does not recompute them each
-   *  frame.  255 without a neighbour. */
+   *  the neighbour it is; bits 2-3, the side of the face's plane, as
+   *  FaceNormal orients it, that this tet's opposite vertex lies on
+   *  (FaceSidePositive, FaceSideNegative, or 0 on the plane); bits 0-5 all
+   *  set without a neighbour.  Bits 6-7 of face k, on every face: the rank
+   *  of vertex k among the tet's four by id (FaceNormal's order, for the
+   *  sort's vector kernel).  View-independent, so the topological sort
+   *  does not recompute them each frame. */
   const std::vector<uint8_t>& InteriorFaces() const;
   static constexpr int FaceSidePositive = 1, FaceSideNegative = 2;
-  /** The normal of face k (opposite vertex k) of tet v (4 vertex ids),
-   *  from its vertices k+1, k+2, k+3 (mod 4), not normalized; a, the first
-   *  of them. */
-  static void FaceNormal(const double* points, const int32_t* v, int k, double nrm[3], const double*& a)
+  static constexpr uint8_t NoNeighbor = 0x3F;  // bits 0-5 of a face without one
+  /** The normal of face k (opposite vertex k) of a tet, not normalized,
+   *  from its points p (in its vertex order) and their ids v, with the
+   *  face's vertices taken in increasing id order whatever the tet's order:
+   *  both tets of a face compute the same plane to the last bit, each for
+   *  itself (so no rounding can put the eye on different sides of it for
+   *  the two).  Returns which of p is the face's first vertex. */
+  static int FaceNormal(const double (&p)[4][3], const int32_t* v, int k, double nrm[3])
   {
-    a = &points[3 * v[(k + 1) % 4]];
-    const double* b = &points[3 * v[(k + 2) % 4]];
-    const double* c = &points[3 * v[(k + 3) % 4]];
-    const double ab[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-    const double ac[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    const int i = (k + 1) & 3, j = (k + 2) & 3, l = (k + 3) & 3;
+    int lo = v[j] < v[i] ? j : i, hi = v[j] < v[i] ? i : j;
+    lo = v[l] < v[lo] ? l : lo;
+    hi = v[l] > v[hi] ? l : hi;
+    const int mid = i ^ j ^ l ^ lo ^ hi;
+    const double* a = p[lo];
+    const double ab[3] = { p[mid][0] - a[0], p[mid][1] - a[1], p[mid][2] - a[2] };
+    const double ac[3] = { p[hi][0] - a[0], p[hi][1] - a[1], p[hi][2] - a[2] };
     nrm[0] = ab[1] * ac[2] - ab[2] * ac[1];
     nrm[1] = ab[2] * ac[0] - ab[0] * ac[2];
     nrm[2] = ab[0] * ac[1] - ab[1] * ac[0];
+    return lo;
+  }
+  /** The points of tet t, in its vertex order. */
+  void TetPoints(vtkIdType t, double (&p)[4][3]) const
+  {
+    for (int m = 0; m < 4; ++m)
+    {
+      const double* x = &this->Points[3 * static_cast<size_t>(this->Tets[4 * t + m])];
+      p[m][0] = x[0];
+      p[m][1] = x[1];
+      p[m][2] = x[2];
+    }
   }
   /** The faces without a neighbour, each as 4 * tet + the opposite vertex,
    *  in increasing order. */

@@ -1,6 +1,7 @@
 #include "vtkTopologicalVisibilitySort.h"
 #include "tetflowPreparedMesh.h"
 #include "tetflowRadixSort.h"
+#include "tetflowSIMD.h"
 #include "vtkCircumsphereVisibilitySort.h"
 
 #include "vtkObjectFactory.h"
@@ -8,6 +9,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <cstring>
 #include <functional>
 #include <limits>
 #include <thread>
@@ -132,6 +134,169 @@ struct DepthQueue
     return true;
   }
 };
+
+// What the face sides read: the mesh and the view.
+struct FaceSideInputs
+{
+  const double* Points;
+  const int32_t* Tets;
+  const uint8_t* Codes;  // PreparedMesh::InteriorFaces
+  double Eye[3], Direction[3];
+  bool Parallel;
+};
+constexpr int FaceSideChunk = 256;
+
+// The sides of cells t0 .. t1 - 1 for the view, as KahnCell::Behind takes
+// them: bit k, neighbour k behind (the eye on the inner side of face k as
+// the cell sees it); bit 4 + k, in front.  A face without a neighbour, or
+// with the opposite vertex on its plane, or the eye on it: neither.
+void FaceSides(const FaceSideInputs& in, vtkIdType t0, vtkIdType t1, uint8_t* sides)
+{
+  using tetflow::PreparedMesh;
+  for (vtkIdType t = t0; t < t1; ++t)
+  {
+    const int32_t* v = &in.Tets[4 * t];
+    double p[4][3];
+    for (int m = 0; m < 4; ++m)
+    {
+      const double* x = &in.Points[3 * static_cast<size_t>(v[m])];
+      p[m][0] = x[0];
+      p[m][1] = x[1];
+      p[m][2] = x[2];
+    }
+    unsigned behind = 0, inFront = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      double nrm[3];
+      const double* a = p[PreparedMesh::FaceNormal(p, v, k, nrm)];
+      const double eyeSide = in.Parallel
+        ? -(nrm[0] * in.Direction[0] + nrm[1] * in.Direction[1] + nrm[2] * in.Direction[2])
+        : nrm[0] * (in.Eye[0] - a[0]) + nrm[1] * (in.Eye[1] - a[1]) + nrm[2] * (in.Eye[2] - a[2]);
+      // > 0: the eye on the outer side of the face as this cell sees it
+      // (its opposite vertex on the other side).  Folded cells, both on one
+      // side of their face, then see each other in front: a cycle, broken
+      // in Kahn's loop.
+      const int opposite = (in.Codes[4 * t + k] >> 2) & 3;
+      const double side = opposite == PreparedMesh::FaceSidePositive ? -eyeSide : eyeSide;
+      const bool oriented = opposite == PreparedMesh::FaceSidePositive || opposite == PreparedMesh::FaceSideNegative;
+      inFront |= static_cast<unsigned>(oriented & (side > 0.0)) << k;
+      behind |= static_cast<unsigned>(oriented & (side < 0.0)) << k;
+    }
+    sides[t - t0] = static_cast<uint8_t>(behind | inFront << 4);
+  }
+}
+
+#ifdef TETFLOW_AVX2_PATH
+// For each arrangement of a tet's vertex ranks by id (r0 | r1 << 2 | r2 << 4,
+// bits 6-7 of InteriorFaces), the vertices of face k in FaceNormal's order,
+// first, second and third, as double-lane permutations of
+// _mm256_permutevar8x32 (lane k: face k).
+struct FaceVertexTable
+{
+  alignas(32) int32_t Lanes[64][3][8];
+  FaceVertexTable()
+  {
+    for (int code = 0; code < 64; ++code)
+    {
+      int rank[4] = { code & 3, (code >> 2) & 3, (code >> 4) & 3, 0 };
+      rank[3] = 6 - rank[0] - rank[1] - rank[2];  // (any value for codes that are no arrangement)
+      for (int k = 0; k < 4; ++k)
+      {
+        int order[3], m = 0;
+        for (int r = 0; r < 4; ++r)
+        {
+          for (int j = 0; j < 4; ++j)
+          {
+            if (j != k && rank[j] == r && m < 3)
+            {
+              order[m++] = j;
+            }
+          }
+        }
+        for (; m < 3; ++m)
+        {
+          order[m] = (k + 1 + m) & 3;
+        }
+        for (int c = 0; c < 3; ++c)
+        {
+          this->Lanes[code][c][2 * k] = 2 * order[c];
+          this->Lanes[code][c][2 * k + 1] = 2 * order[c] + 1;
+        }
+      }
+    }
+  }
+};
+const FaceVertexTable FaceVertices;
+
+// One coordinate of a face vertex in each lane (FaceVertexTable's lanes).
+__attribute__((target("avx2"))) inline __m256d PickLanes(__m256 c, __m256i lanes)
+{
+  return _mm256_castps_pd(_mm256_permutevar8x32_ps(c, lanes));
+}
+
+// FaceSides with the four faces of a cell in the four lanes, the same
+// operations in the same order as FaceNormal's and without fused
+// multiply-adds (target "avx2" only), so the same bits as the scalar code.
+__attribute__((target("avx2"))) void FaceSidesAVX2(
+  const FaceSideInputs& in, vtkIdType t0, vtkIdType t1, uint8_t* sides)
+{
+  const __m256i xyz = _mm256_setr_epi64x(-1, -1, -1, 0);
+  const __m256d eyeX = _mm256_set1_pd(in.Eye[0]), eyeY = _mm256_set1_pd(in.Eye[1]), eyeZ = _mm256_set1_pd(in.Eye[2]);
+  const __m256d dirX = _mm256_set1_pd(in.Direction[0]), dirY = _mm256_set1_pd(in.Direction[1]),
+                dirZ = _mm256_set1_pd(in.Direction[2]);
+  const __m256d zero = _mm256_setzero_pd(), sign = _mm256_set1_pd(-0.0);
+  const __m256i positive = _mm256_set1_epi64x(tetflow::PreparedMesh::FaceSidePositive),
+                negative = _mm256_set1_epi64x(tetflow::PreparedMesh::FaceSideNegative),
+                three = _mm256_set1_epi64x(3);
+  for (vtkIdType t = t0; t < t1; ++t)
+  {
+    const int32_t* v = &in.Tets[4 * t];
+    // The four points, one a lane, then one coordinate a vector.
+    const __m256d p0 = _mm256_maskload_pd(&in.Points[3 * static_cast<size_t>(v[0])], xyz);
+    const __m256d p1 = _mm256_maskload_pd(&in.Points[3 * static_cast<size_t>(v[1])], xyz);
+    const __m256d p2 = _mm256_maskload_pd(&in.Points[3 * static_cast<size_t>(v[2])], xyz);
+    const __m256d p3 = _mm256_maskload_pd(&in.Points[3 * static_cast<size_t>(v[3])], xyz);
+    const __m256d xz01 = _mm256_unpacklo_pd(p0, p1), y01 = _mm256_unpackhi_pd(p0, p1);
+    const __m256d xz23 = _mm256_unpacklo_pd(p2, p3), y23 = _mm256_unpackhi_pd(p2, p3);
+    const __m256 x = _mm256_castpd_ps(_mm256_permute2f128_pd(xz01, xz23, 0x20));
+    const __m256 y = _mm256_castpd_ps(_mm256_permute2f128_pd(y01, y23, 0x20));
+    const __m256 z = _mm256_castpd_ps(_mm256_permute2f128_pd(xz01, xz23, 0x31));
+    uint32_t word;
+    std::memcpy(&word, &in.Codes[4 * t], 4);
+    const unsigned code = ((word >> 6) & 3) | ((word >> 12) & 0xC) | ((word >> 18) & 0x30);
+    const __m256i first = _mm256_load_si256(reinterpret_cast<const __m256i*>(FaceVertices.Lanes[code][0]));
+    const __m256i second = _mm256_load_si256(reinterpret_cast<const __m256i*>(FaceVertices.Lanes[code][1]));
+    const __m256i third = _mm256_load_si256(reinterpret_cast<const __m256i*>(FaceVertices.Lanes[code][2]));
+    const __m256d ax = PickLanes(x, first), ay = PickLanes(y, first), az = PickLanes(z, first);
+    const __m256d abx = _mm256_sub_pd(PickLanes(x, second), ax), aby = _mm256_sub_pd(PickLanes(y, second), ay),
+                  abz = _mm256_sub_pd(PickLanes(z, second), az);
+    const __m256d acx = _mm256_sub_pd(PickLanes(x, third), ax), acy = _mm256_sub_pd(PickLanes(y, third), ay),
+                  acz = _mm256_sub_pd(PickLanes(z, third), az);
+    const __m256d nx = _mm256_sub_pd(_mm256_mul_pd(aby, acz), _mm256_mul_pd(abz, acy));
+    const __m256d ny = _mm256_sub_pd(_mm256_mul_pd(abz, acx), _mm256_mul_pd(abx, acz));
+    const __m256d nz = _mm256_sub_pd(_mm256_mul_pd(abx, acy), _mm256_mul_pd(aby, acx));
+    __m256d eyeSide;
+    if (in.Parallel)
+    {
+      eyeSide = _mm256_xor_pd(sign, _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(nx, dirX), _mm256_mul_pd(ny, dirY)),
+        _mm256_mul_pd(nz, dirZ)));
+    }
+    else
+    {
+      eyeSide = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(nx, _mm256_sub_pd(eyeX, ax)),
+        _mm256_mul_pd(ny, _mm256_sub_pd(eyeY, ay))), _mm256_mul_pd(nz, _mm256_sub_pd(eyeZ, az)));
+    }
+    const __m256i opposite = _mm256_and_si256(
+      _mm256_srli_epi64(_mm256_cvtepu8_epi64(_mm_cvtsi32_si128(static_cast<int>(word))), 2), three);
+    const __m256d isPositive = _mm256_castsi256_pd(_mm256_cmpeq_epi64(opposite, positive));
+    const __m256d oriented = _mm256_or_pd(isPositive, _mm256_castsi256_pd(_mm256_cmpeq_epi64(opposite, negative)));
+    const __m256d side = _mm256_xor_pd(eyeSide, _mm256_and_pd(isPositive, sign));
+    const unsigned inFront = static_cast<unsigned>(_mm256_movemask_pd(_mm256_and_pd(oriented, _mm256_cmp_pd(side, zero, _CMP_GT_OQ))));
+    const unsigned behind = static_cast<unsigned>(_mm256_movemask_pd(_mm256_and_pd(oriented, _mm256_cmp_pd(side, zero, _CMP_LT_OQ))));
+    sides[t - t0] = static_cast<uint8_t>(behind | inFront << 4);
+  }
+}
+#endif
 }
 
 void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mesh,
@@ -141,59 +306,9 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
   const std::vector<int32_t>& nb = mesh.Neighbors();
   const std::vector<uint8_t>& faces = mesh.InteriorFaces();
   this->KahnCells.resize(n);
-  this->Side.resize(4 * n);
   this->Source.resize(n);
   KahnCell* cells = this->KahnCells.data();
 
-  // Classify each interior face for this view: is the eye on the outer
-  // side of it as seen from a tetrahedron (the neighbour is in front) or
-  // the inner side (the neighbour is behind)?  Each face's plane and the
-  // eye's side of it are evaluated once, by the tetrahedron of lower index,
-  // for both (no spurious two-cycles from rounding); which side of the
-  // plane each one's opposite vertex lies on, which orients the sides, does
-  // not depend on the view (PreparedMesh::InteriorFaces).
-  using tetflow::PreparedMesh;
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType t = begin; t < end; ++t)
-    {
-      const int32_t* v = &mesh.Tets[4 * t];
-      for (int k = 0; k < 4; ++k)
-      {
-        const int32_t u = nb[4 * t + k];
-        if (u <= t)
-        {
-          continue;  // boundary, or the neighbour's to evaluate
-        }
-        double nrm[3];
-        const double* a;
-        PreparedMesh::FaceNormal(mesh.Points.data(), v, k, nrm, a);
-        double eyeSide;
-        if (view.Parallel)
-        {
-          eyeSide = -(nrm[0] * view.Direction[0] + nrm[1] * view.Direction[1] +
-            nrm[2] * view.Direction[2]);
-        }
-        else
-        {
-          eyeSide = nrm[0] * (view.Eye[0] - a[0]) + nrm[1] * (view.Eye[1] - a[1]) +
-            nrm[2] * (view.Eye[2] - a[2]);
-        }
-        // Each side oriented by its own opposite vertex, far from the plane
-        // (> 0: the eye is on the outer side of the face as that
-        // tetrahedron sees it).  Folded cells, both on one side of their
-        // face, then see each other in front: a cycle, broken below.
-        auto sideFrom = [eyeSide](int opposite) {
-          const double side = opposite == PreparedMesh::FaceSidePositive
-            ? -eyeSide
-            : (opposite == PreparedMesh::FaceSideNegative ? eyeSide : 0.0);
-          return static_cast<int8_t>(side > 0.0 ? 1 : (side < 0.0 ? -1 : 0));
-        };
-        const uint8_t code = faces[4 * t + k];
-        this->Side[4 * t + k] = sideFrom((code >> 2) & 3);
-        this->Side[4 * u + (code & 3)] = sideFrom((code >> 4) & 3);
-      }
-    }
-  });
   // The depth keys (power distances) and their buckets for the ready queue.
   vtkCircumsphereVisibilitySort::ComputeKeys(mesh, view, this->Keys);
   float lowest = std::numeric_limits<float>::infinity(), highest = -lowest;
@@ -204,32 +319,59 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
   }
   const size_t buckets = static_cast<size_t>(std::min<vtkIdType>(65536, std::max<vtkIdType>(64, n)));
   const double toBucket = highest > lowest ? static_cast<double>(buckets - 1) / (double(highest) - lowest) : 0.0;
+
+  // Each cell's record: which neighbours are in front for this view (the
+  // eye on the outer side of their shared face, as this cell sees it) and
+  // which behind.  Each cell evaluates its own four faces: the plane of a
+  // face (FaceNormal) is the same to the last bit from both of its cells,
+  // so the two agree (no spurious two-cycles from rounding), and no cell
+  // writes another's record.  Which side of the plane the cell's opposite
+  // vertex lies on, which orients its side, does not depend on the view
+  // (PreparedMesh::InteriorFaces).  Without branches on the sides (they
+  // follow the mesh, which a mesher leaves in no order the processor can
+  // predict).
+  FaceSideInputs in;
+  in.Points = mesh.Points.data();
+  in.Tets = mesh.Tets.data();
+  in.Codes = faces.data();
+  in.Parallel = view.Parallel;
+  for (int d = 0; d < 3; ++d)
+  {
+    in.Eye[d] = view.Eye[d];
+    in.Direction[d] = view.Direction[d];
+  }
+  const bool vector = tetflow::UsesAVX2();
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType t = begin; t < end; ++t)
+    const int32_t* neighbors = nb.data();
+    const float* keys = this->Keys.data();
+    uint8_t* source = this->Source.data();
+    for (vtkIdType t0 = begin; t0 < end; t0 += FaceSideChunk)
     {
-      KahnCell& cell = cells[t];
-      const double b = (this->Keys[t] - double(lowest)) * toBucket;  // (a NaN key: bucket 0)
-      cell.Link = b >= 0.0 ? static_cast<int32_t>(std::min<double>(b, static_cast<double>(buckets - 1))) : 0;
-      int32_t front = 0;
-      uint8_t behind = 0, inFront = 0;
-      for (int k = 0; k < 4; ++k)
+      const vtkIdType t1 = std::min<vtkIdType>(end, t0 + FaceSideChunk);
+      uint8_t sides[FaceSideChunk];
+#ifdef TETFLOW_AVX2_PATH
+      if (vector)
       {
-        cell.Neighbor[k] = nb[4 * t + k];
-        const int8_t s = nb[4 * t + k] >= 0 ? this->Side[4 * t + k] : 0;
-        if (s > 0)
-        {
-          ++front;
-          inFront |= static_cast<uint8_t>(1u << k);
-        }
-        else if (s < 0)
-        {
-          behind |= static_cast<uint8_t>(1u << k);
-        }
+        FaceSidesAVX2(in, t0, t1, sides);
       }
-      cell.InDegree = front;
-      cell.Behind = static_cast<uint8_t>(behind | (inFront << 4));
-      cell.Flags = 0;
-      this->Source[t] = front == 0;
+      else
+#endif
+      {
+        FaceSides(in, t0, t1, sides);
+      }
+      for (vtkIdType t = t0; t < t1; ++t)
+      {
+        KahnCell& cell = cells[t];
+        const double b = (keys[t] - double(lowest)) * toBucket;  // (a NaN key: bucket 0)
+        cell.Link = b >= 0.0 ? static_cast<int32_t>(std::min<double>(b, static_cast<double>(buckets - 1))) : 0;
+        std::copy(neighbors + 4 * t, neighbors + 4 * t + 4, cell.Neighbor);
+        const uint8_t side = sides[t - t0];
+        const int32_t front = __builtin_popcount(side >> 4);
+        cell.InDegree = front;
+        cell.Behind = side;
+        cell.Flags = 0;
+        source[t] = front == 0;
+      }
     }
   });
 
@@ -425,7 +567,7 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
 
 size_t vtkTopologicalVisibilitySort::MemoryBytes() const
 {
-  size_t bytes = this->Superclass::MemoryBytes() + tetflow::VectorBytes(this->KahnCells, this->Side,
+  size_t bytes = this->Superclass::MemoryBytes() + tetflow::VectorBytes(this->KahnCells,
     this->Source, this->Keys, this->ByKey, this->Visit, this->ExtraByFirst, this->ExtraBySecond, this->ReadyHead);
   for (const auto& level : this->ReadyBits)
   {

@@ -72,7 +72,6 @@ private:
     HasPrev = 4   // or second
   };
   std::vector<KahnCell> KahnCells;
-  std::vector<int8_t> Side;  // per face: +1 the eye on its outer side, -1 on the inner
   std::vector<uint8_t> Source;  // per cell: 1 if no neighbour is in front (Kahn's first cells)
   std::vector<float> Keys;
   std::vector<int32_t> ByKey;

@@ -1,12 +1,13 @@
-// PreparedMesh::InteriorFaces, which the topological sort reads instead of
-// recomputing each frame which side of a face's plane each of its two
-// tetrahedra's opposite vertices lies on:
+// PreparedMesh::InteriorFaces and FaceNormal, which the topological sort
+// reads instead of recomputing each frame which side of a face's plane each
+// of its two tetrahedra's opposite vertices lies on:
 //  - every face with a neighbour names the neighbour's face that points
-//    back at it (bits 0-1), and faces without one are 255;
-//  - for the tetrahedron of lower index, bits 2-3 and 4-5 are the sides of
-//    its own and the neighbour's opposite vertex, against the face's normal
-//    from that tetrahedron's vertex order, as the sort computed them per
-//    frame (recomputed here independently, from the points);
+//    back at it (bits 0-1), and faces without one have bits 0-5 set;
+//  - bits 2-3 are the side of the tetrahedron's own opposite vertex against
+//    the face's normal from its vertices in increasing id order (recomputed
+//    here independently, from the points);
+//  - bits 6-7 of face k are the rank of vertex k among the four by id;
+//  - FaceNormal gives both tetrahedra of a face the same plane, bit for bit;
 //  - on a well-formed mesh the two opposite vertices lie on opposite sides.
 // On the Delaunay tetrahedralization of random points (in the tests' usual
 // random mesh) and on a mesh with a folded pair of cells, whose opposite
@@ -19,7 +20,9 @@
 #include <vtkPoints.h>
 #include <vtkUnstructuredGrid.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <random>
 #include <string>
 
@@ -54,30 +57,44 @@ int Check(const char* name, vtkUnstructuredGrid* grid, int expectFolded)
     {
       const int32_t u = nb[4 * t + k];
       const uint8_t code = faces[4 * t + k];
+      // Bits 6-7: the rank of vertex k among the four by id.
+      const int rank = (v[0] < v[k]) + (v[1] < v[k]) + (v[2] < v[k]) + (v[3] < v[k]);
+      errors += (code >> 6) != rank;
       if (u < 0)
       {
-        errors += code != 255;
+        errors += (code & 0x3F) != PreparedMesh::NoNeighbor;
         continue;
       }
       const int kk = code & 3;
       errors += nb[4 * u + kk] != t;
+      // The normal from the face's vertices in increasing id order,
+      // written out here.
+      int32_t f[3] = { v[(k + 1) % 4], v[(k + 2) % 4], v[(k + 3) % 4] };
+      std::sort(f, f + 3);
+      const double* a = &mesh.Points[3 * f[0]];
+      const double* b = &mesh.Points[3 * f[1]];
+      const double* c = &mesh.Points[3 * f[2]];
+      const double nrm[3] = { (b[1] - a[1]) * (c[2] - a[2]) - (b[2] - a[2]) * (c[1] - a[1]),
+        (b[2] - a[2]) * (c[0] - a[0]) - (b[0] - a[0]) * (c[2] - a[2]),
+        (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) };
+      const int own = SideOf(nrm, a, &mesh.Points[3 * v[k]]);
+      errors += ((code >> 2) & 3) != own;
+      errors += ((code >> 4) & 3) != 0;
+      // The neighbour's plane of the face: the same bits.
+      double mine[3], theirs[3], pt[4][3], pu[4][3];
+      mesh.TetPoints(t, pt);
+      mesh.TetPoints(u, pu);
+      const int fa = PreparedMesh::FaceNormal(pt, v, k, mine);
+      const int fb = PreparedMesh::FaceNormal(pu, &mesh.Tets[4 * u], kk, theirs);
+      errors += std::memcmp(mine, theirs, sizeof(mine)) != 0 || v[fa] != mesh.Tets[4 * u + fb];
+      errors += std::memcmp(mine, nrm, sizeof(mine)) != 0 || v[fa] != f[0];
       if (u < t)
       {
         continue;
       }
       ++interior;
-      // The normal from vertices k+1, k+2, k+3 of t, written out here.
-      const double* a = &mesh.Points[3 * v[(k + 1) % 4]];
-      const double* b = &mesh.Points[3 * v[(k + 2) % 4]];
-      const double* c = &mesh.Points[3 * v[(k + 3) % 4]];
-      const double nrm[3] = { (b[1] - a[1]) * (c[2] - a[2]) - (b[2] - a[2]) * (c[1] - a[1]),
-        (b[2] - a[2]) * (c[0] - a[0]) - (b[0] - a[0]) * (c[2] - a[2]),
-        (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) };
-      const int own = SideOf(nrm, a, &mesh.Points[3 * v[k]]);
       const int other = SideOf(nrm, a, &mesh.Points[3 * mesh.Tets[4 * u + kk]]);
-      errors += ((code >> 2) & 3) != own;
-      errors += ((code >> 4) & 3) != other;
-      errors += (code >> 6) != 0;
+      errors += ((faces[4 * u + kk] >> 2) & 3) != other;
       folded += own == other;
     }
   }

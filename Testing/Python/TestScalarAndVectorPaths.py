@@ -5,14 +5,18 @@ the same tetrahedra drawn and the same fragments (the set-up and scan
 conversion), and images equal up to the float integral's rounding (the
 scalar code integrates in double), on SPX and Blunt Fin, from an oblique
 view, a close one and one from inside the mesh (near-plane clipping, where
-the vector pixel boxes hand over to the scalar ones)."""
+the vector pixel boxes hand over to the scalar ones).  The topological
+sort's order, whose face sides are four faces at a time in AVX2, is the
+same cell for cell, in perspective and parallel views."""
 
 import json
 import os
 import subprocess
 import sys
+import zlib
 
 import numpy as np
+import tetflow
 import vtk
 
 from tetflow_testing import check, dataset, diagonal, property_for, tetflow_image, tetrahedralize, view_camera
@@ -45,6 +49,23 @@ def frames():
                 "classes": [f.GetClassCount(k) for k in range(5)], "triangles": f.GetNumberOfTriangles(),
                 "drawn": f.GetNumberOfRenderedTetrahedra(), "fragments": f.GetNumberOfFragments(),
                 "image": rgba.tolist()}
+        # The topological sort through VTK's interface: its whole order.
+        for label, parallel in (("perspective", 0), ("parallel", 1)):
+            sort = tetflow.vtkTopologicalVisibilitySort()
+            sort.SetInput(tets)
+            camera = view_camera(tets, 35, 25, 1.3)
+            camera.SetParallelProjection(parallel)
+            sort.SetCamera(camera)
+            sort.SetMaxCellsReturned(tets.GetNumberOfCells())
+            sort.InitTraversal()
+            order = []
+            while True:
+                cells = sort.GetNextCells()
+                if cells is None:
+                    break
+                order.extend(cells.GetValue(k) for k in range(cells.GetNumberOfTuples()))
+            out["%s order %s" % (name, label)] = {"cells": len(order),
+                                                    "crc": zlib.crc32(np.array(order, np.int64).tobytes())}
     return out
 
 
@@ -60,6 +81,10 @@ scalar = json.loads(child.stdout)
 clipped = 0
 for key, v in vector.items():
     s = scalar[key]
+    if " order " in key:
+        check(v == s and v["cells"] > 0, "%s: the topological sort's order the same in AVX2 and the scalar code "
+              "(%d cells, crc %08x; scalar %d, %08x)" % (key, v["cells"], v["crc"], s["cells"], s["crc"]))
+        continue
     clipped += v["classes"][0]
     same = all(v[k] == s[k] for k in ("classes", "triangles", "drawn", "fragments"))
     check(same, "%s: classes %s, %d triangles, %d drawn, %d fragments in AVX2; the scalar code: %s, %d, %d, %d" % (
