@@ -366,7 +366,7 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
         cell.Link = b >= 0.0 ? static_cast<int32_t>(std::min<double>(b, static_cast<double>(buckets - 1))) : 0;
         std::copy(neighbors + 4 * t, neighbors + 4 * t + 4, cell.Neighbor);
         const uint8_t side = sides[t - t0];
-        const int32_t front = __builtin_popcount(side >> 4);
+        const int32_t front = static_cast<int32_t>((0x4332322132212110ULL >> (4 * (side >> 4))) & 15);  // (bits set)
         cell.InDegree = front;
         cell.Behind = side;
         cell.Flags = 0;
@@ -527,22 +527,23 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
     {
       this->Published.store(count, std::memory_order_release);
     }
-    for (int k = 0; k < 4; ++k)
+    // The neighbours behind, by their bits: one branch a face would be one
+    // the processor cannot predict (a mesher leaves the sides in no
+    // order), this loop's exit is one a cell.
+    for (unsigned behind = cell.Behind & 15u; behind != 0; behind &= behind - 1)
     {
-      if (cell.Behind & (1u << k))
+      const int32_t next = cell.Neighbor[__builtin_ctz(behind)];
+      KahnCell& u = cells[next];
+      // u is emitted soon (it is just behind t): fetch its neighbours,
+      // which its emission decrements, while its other cells in front are
+      // emitted.
+      for (int m = 0; m < 4; ++m)
       {
-        KahnCell& u = cells[cell.Neighbor[k]];
-        // u is emitted soon (it is just behind t): fetch its neighbours,
-        // which its emission decrements, while its other cells in front
-        // are emitted.
-        for (int m = 0; m < 4; ++m)
-        {
-          __builtin_prefetch(&cells[std::max(0, u.Neighbor[m])]);
-        }
-        if (--u.InDegree == 0 && !(u.Flags & Done))
-        {
-          ready.Push(cell.Neighbor[k]);
-        }
+        __builtin_prefetch(&cells[std::max(0, u.Neighbor[m])]);
+      }
+      if (--u.InDegree == 0 && !(u.Flags & Done))
+      {
+        ready.Push(next);
       }
     }
     if (cell.Flags & HasNext)
