@@ -33,6 +33,30 @@ struct TileThreads
   vtkSMPThreadLocal<RasterThread> Local;
 };
 
+// Where a pixel's ray meets a boundary face that can begin or end a gap.
+struct GapHit
+{
+  int32_t Pixel;
+  float T;
+  int32_t Tet;  // >= 0 entering, -(tet + 1) leaving
+};
+struct GapHits
+{
+  vtkSMPThreadLocal<std::vector<GapHit>> Found;  // each thread's, in the order found
+  std::vector<int32_t> Slot;   // per thread list and pixel: its count, then its next slot
+  std::vector<int32_t> Start;  // per pixel, its first hit in Sorted
+  std::vector<GapHit> Sorted;  // by pixel
+  size_t Bytes()  // (not const: vtkSMPThreadLocal has no const iteration)
+  {
+    size_t bytes = VectorBytes(this->Slot, this->Start, this->Sorted);
+    for (const auto& found : this->Found)
+    {
+      bytes += VectorBytes(found);
+    }
+    return bytes;
+  }
+};
+
 ProjectedTetrahedraRasterizer::ProjectedTetrahedraRasterizer() = default;
 ProjectedTetrahedraRasterizer::~ProjectedTetrahedraRasterizer() = default;
 
@@ -486,19 +510,22 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
   // left out: a ray meets them first or last, so they begin or end no gap
   // (the outer walls of a channel or a box-shaped domain: most hits).
   const RayFrame& rf = *static_cast<const RayFrame*>(frame);
-  struct Hit
+  // (The hits are kept between frames, as every per-frame buffer: ~5
+  // bytes a tetrahedron on Blunt Fin and Oxygen Post, ~30 on the
+  // Combustion chamber, ~400 on SPX, whose boundary is all gap.)
+  if (!this->Hits)
   {
-    int32_t Pixel;
-    float T;
-    int32_t Tet;  // >= 0 entering, -(tet + 1) leaving
-  };
-  // (The hits are a frame's own, allocated each frame: kept, their lists
-  // would hold ~5 bytes a tetrahedron on Blunt Fin and Oxygen Post, ~30 on
-  // the Combustion chamber and ~400 on SPX, whose boundary is all gap.)
+    this->Hits.reset(new GapHits);
+  }
+  GapHits& gaps = *this->Hits;
+  using Hit = GapHit;
+  for (std::vector<Hit>& found : gaps.Found)
+  {
+    found.clear();
+  }
   const std::vector<int32_t>& boundary = mesh.GapFaces();
-  vtkSMPThreadLocal<std::vector<Hit>> local;
   vtkSMPTools::For(0, static_cast<vtkIdType>(boundary.size()), [&](vtkIdType begin, vtkIdType end) {
-    std::vector<Hit>& hits = local.Local();
+    std::vector<Hit>& hits = gaps.Found.Local();
     for (vtkIdType b = begin; b < end; ++b)
     {
       // The faces are scattered over the mesh's arrays: fetch ahead, the
@@ -574,43 +601,55 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
       }
     }
   });
-  // Hits by pixel (a counting sort, the lists' hits counted and placed in
-  // parallel: the order within a pixel is then sorted by t and cell, so the
-  // result does not depend on the threads).  HitStart[p] first counts the
-  // hits of pixel p, then ends them, then starts them: each hit placed
-  // takes the slot below.
+  // Hits by pixel (a counting sort): each thread's list counted into a
+  // count a pixel of its own (no atomics: two of them a hit cost more than
+  // finding the hit), the counts turned into each list's slots at each
+  // pixel (lists in order), and each list's hits placed in parallel.  The
+  // order within a pixel is then sorted by t and cell, so the result does
+  // not depend on the threads.
   const size_t npix = static_cast<size_t>(width) * height;
-  this->HitStart.assign(npix + 1, 0);
   std::vector<std::vector<Hit>*> lists;
   size_t total = 0;
-  for (auto& h : local)
+  for (auto& h : gaps.Found)
   {
     lists.push_back(&h);
     total += h.size();
   }
-  int32_t* const start = this->HitStart.data();
-  vtkSMPTools::For(0, static_cast<vtkIdType>(lists.size()), 1, [&](vtkIdType lb, vtkIdType le) {
+  const size_t nlists = lists.size();
+  gaps.Start.resize(npix + 1);
+  gaps.Slot.assign(nlists * npix, 0);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(nlists), 1, [&](vtkIdType lb, vtkIdType le) {
     for (vtkIdType l = lb; l < le; ++l)
     {
+      int32_t* count = &gaps.Slot[l * npix];
       for (const Hit& hit : *lists[l])
       {
-        __atomic_fetch_add(start + hit.Pixel, 1, __ATOMIC_RELAXED);
+        ++count[hit.Pixel];
       }
     }
   });
-  for (size_t i = 1; i < npix; ++i)
+  int32_t at = 0;
+  for (size_t pix = 0; pix < npix; ++pix)
   {
-    start[i] += start[i - 1];
+    gaps.Start[pix] = at;
+    for (size_t l = 0; l < nlists; ++l)
+    {
+      int32_t& slot = gaps.Slot[l * npix + pix];
+      const int32_t count = slot;
+      slot = at;
+      at += count;
+    }
   }
-  start[npix] = static_cast<int32_t>(total);
-  std::vector<Hit> sorted(total);
-  Hit* const base = sorted.data();  // null when nothing was hit: never indexed then
-  vtkSMPTools::For(0, static_cast<vtkIdType>(lists.size()), 1, [&](vtkIdType lb, vtkIdType le) {
+  gaps.Start[npix] = at;
+  gaps.Sorted.resize(total);
+  Hit* const base = gaps.Sorted.data();  // (nothing indexed when empty)
+  vtkSMPTools::For(0, static_cast<vtkIdType>(nlists), 1, [&](vtkIdType lb, vtkIdType le) {
     for (vtkIdType l = lb; l < le; ++l)
     {
+      int32_t* slot = &gaps.Slot[l * npix];
       for (const Hit& hit : *lists[l])
       {
-        base[__atomic_sub_fetch(start + hit.Pixel, 1, __ATOMIC_RELAXED)] = hit;
+        base[slot[hit.Pixel]++] = hit;
       }
     }
   });
@@ -619,8 +658,8 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
     std::vector<std::pair<int32_t, int32_t>>& out = found.Local();
     for (vtkIdType pix = begin; pix < end; ++pix)
     {
-      Hit* first = base + this->HitStart[pix];
-      Hit* last = base + this->HitStart[pix + 1];
+      Hit* first = base + gaps.Start[pix];
+      Hit* last = base + gaps.Start[pix + 1];
       if (last - first < 2)
       {
         continue;  // no leaving followed by entering
@@ -679,7 +718,11 @@ size_t ProjectedTetrahedraRasterizer::MemoryBytes() const
       held += sizeof(RasterThread) + VectorBytes(s.Scratch.DI, s.Scratch.DJ, s.Scratch.Pixel);
     }
   }
-  return held + VectorBytes(this->Constraints, this->HitStart, this->Screen, this->NearClip, this->FarClip,
+  if (this->Hits)
+  {
+    held += this->Hits->Bytes();
+  }
+  return held + VectorBytes(this->Constraints, this->Screen, this->NearClip, this->FarClip,
     this->Order, this->PixelBox, this->Clipped, this->TileStart, this->TileFrom, this->TileItems,
     this->ChunkCount, this->RayLength, this->MinT, this->MaxT);
 }
