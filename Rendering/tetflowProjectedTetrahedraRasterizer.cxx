@@ -579,7 +579,39 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
       const Affine num{ nc[0], nc[1], nc[2] }, den{ dc[0], dc[1], dc[2] };
       for (int j = y0; j <= y1; ++j)
       {
-        for (int i = x0; i <= x1; ++i)
+        // The row's span of the triangle (its edges' crossings), one
+        // pixel wider each side: the orientation tests decide, the span
+        // only spares the pixels surely outside (most of the box of a long
+        // thin face, as a boundary seen edge-on has).
+        const double y = j;
+        double lo = INFINITY, hi = -INFINITY;
+        for (int e = 0; e < 3; ++e)
+        {
+          const Vec2& a = q[e];
+          const Vec2& b = q[(e + 1) % 3];
+          if (!(y >= std::min(a.Y, b.Y) && y <= std::max(a.Y, b.Y)))
+          {
+            continue;
+          }
+          if (a.Y == b.Y)
+          {
+            lo = std::min(lo, std::min(a.X, b.X));
+            hi = std::max(hi, std::max(a.X, b.X));
+          }
+          else
+          {
+            const double x = a.X + (y - a.Y) * (b.X - a.X) / (b.Y - a.Y);
+            lo = std::min(lo, x);
+            hi = std::max(hi, x);
+          }
+        }
+        if (!(lo <= hi))
+        {
+          continue;
+        }
+        const int i0 = static_cast<int>(std::min<double>(x1 + 1, std::max<double>(x0, std::floor(lo) - 1.0)));
+        const int i1 = static_cast<int>(std::max<double>(x0 - 1, std::min<double>(x1, std::ceil(hi) + 1.0)));
+        for (int i = i0; i <= i1; ++i)
         {
           const Vec2 p = { static_cast<double>(i), static_cast<double>(j) };
           if (Orient(q[0], q[1], p) < 0.0 || Orient(q[1], q[2], p) < 0.0 || Orient(q[2], q[0], p) < 0.0)
@@ -601,60 +633,67 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
       }
     }
   });
-  // Hits by pixel (a counting sort): each thread's list counted into a
-  // count a pixel of its own (no atomics: two of them a hit cost more than
-  // finding the hit), the counts turned into each list's slots at each
-  // pixel (lists in order), and each list's hits placed in parallel.  The
-  // order within a pixel is then sorted by t and cell, so the result does
-  // not depend on the threads.
-  const size_t npix = static_cast<size_t>(width) * height;
+  // Hits by pixel (a counting sort over the pixels from the first hit one
+  // to the last): each thread's list counted into a count a pixel of its
+  // own (no atomics: two of them a hit cost more than finding the hit), the
+  // counts turned into each list's slots at each pixel (lists in order),
+  // and each list's hits placed in parallel.  The order within a pixel is
+  // then sorted by t and cell, so the result does not depend on the
+  // threads.
   std::vector<std::vector<Hit>*> lists;
   size_t total = 0;
+  int32_t lowest = INT32_MAX, highest = -1;
   for (auto& h : gaps.Found)
   {
     lists.push_back(&h);
     total += h.size();
+    for (const Hit& hit : h)
+    {
+      lowest = std::min(lowest, hit.Pixel);
+      highest = std::max(highest, hit.Pixel);
+    }
   }
   const size_t nlists = lists.size();
-  gaps.Start.resize(npix + 1);
-  gaps.Slot.assign(nlists * npix, 0);
+  const size_t span = highest >= lowest ? static_cast<size_t>(highest - lowest) + 1 : 0;
+  gaps.Start.resize(span + 1);
+  gaps.Slot.assign(nlists * span, 0);
   vtkSMPTools::For(0, static_cast<vtkIdType>(nlists), 1, [&](vtkIdType lb, vtkIdType le) {
     for (vtkIdType l = lb; l < le; ++l)
     {
-      int32_t* count = &gaps.Slot[l * npix];
+      int32_t* count = gaps.Slot.data() + l * span;
       for (const Hit& hit : *lists[l])
       {
-        ++count[hit.Pixel];
+        ++count[hit.Pixel - lowest];
       }
     }
   });
   int32_t at = 0;
-  for (size_t pix = 0; pix < npix; ++pix)
+  for (size_t pix = 0; pix < span; ++pix)
   {
     gaps.Start[pix] = at;
     for (size_t l = 0; l < nlists; ++l)
     {
-      int32_t& slot = gaps.Slot[l * npix + pix];
+      int32_t& slot = gaps.Slot[l * span + pix];
       const int32_t count = slot;
       slot = at;
       at += count;
     }
   }
-  gaps.Start[npix] = at;
+  gaps.Start[span] = at;
   gaps.Sorted.resize(total);
   Hit* const base = gaps.Sorted.data();  // (nothing indexed when empty)
   vtkSMPTools::For(0, static_cast<vtkIdType>(nlists), 1, [&](vtkIdType lb, vtkIdType le) {
     for (vtkIdType l = lb; l < le; ++l)
     {
-      int32_t* slot = &gaps.Slot[l * npix];
+      int32_t* slot = gaps.Slot.data() + l * span;
       for (const Hit& hit : *lists[l])
       {
-        base[slot[hit.Pixel]++] = hit;
+        base[slot[hit.Pixel - lowest]++] = hit;
       }
     }
   });
   vtkSMPThreadLocal<std::vector<std::pair<int32_t, int32_t>>> found;
-  vtkSMPTools::For(0, static_cast<vtkIdType>(npix), [&](vtkIdType begin, vtkIdType end) {
+  vtkSMPTools::For(0, static_cast<vtkIdType>(span), [&](vtkIdType begin, vtkIdType end) {
     std::vector<std::pair<int32_t, int32_t>>& out = found.Local();
     for (vtkIdType pix = begin; pix < end; ++pix)
     {
