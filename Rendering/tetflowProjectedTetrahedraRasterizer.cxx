@@ -43,6 +43,7 @@ struct GapHit
 struct GapHits
 {
   vtkSMPThreadLocal<std::vector<GapHit>> Found;  // each thread's, in the order found
+  // Within FindRayConstraints only (released at its end):
   std::vector<int32_t> Slot;   // per thread list and pixel: its count, then its next slot
   std::vector<int32_t> Start;  // per pixel, its first hit in Sorted
   std::vector<GapHit> Sorted;  // by pixel
@@ -510,9 +511,9 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
   // left out: a ray meets them first or last, so they begin or end no gap
   // (the outer walls of a channel or a box-shaped domain: most hits).
   const RayFrame& rf = *static_cast<const RayFrame*>(frame);
-  // (The hits are kept between frames, as every per-frame buffer: ~5
-  // bytes a tetrahedron on Blunt Fin and Oxygen Post, ~30 on the
-  // Combustion chamber, ~400 on SPX, whose boundary is all gap.)
+  // (The threads' hits are kept between frames, as every per-frame
+  // buffer: 1-3 bytes a tetrahedron on Blunt Fin and Oxygen Post, ~300 on
+  // SPX, whose boundary is all gap; the hits by pixel are a frame's own.)
   if (!this->Hits)
   {
     this->Hits.reset(new GapHits);
@@ -655,6 +656,19 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
   }
   const size_t nlists = lists.size();
   const size_t span = highest >= lowest ? static_cast<size_t>(highest - lowest) + 1 : 0;
+  // (The counts and the hits by pixel are a frame's own: kept, they would
+  // weigh ~13 bytes a tetrahedron on Blunt Fin, and they are a few
+  // percent of the gap relations' time.)
+  struct Release
+  {
+    GapHits& Gaps;
+    ~Release()
+    {
+      std::vector<int32_t>().swap(this->Gaps.Slot);
+      std::vector<int32_t>().swap(this->Gaps.Start);
+      std::vector<GapHit>().swap(this->Gaps.Sorted);
+    }
+  } release{ gaps };
   gaps.Start.resize(span + 1);
   gaps.Slot.assign(nlists * span, 0);
   vtkSMPTools::For(0, static_cast<vtkIdType>(nlists), 1, [&](vtkIdType lb, vtkIdType le) {
