@@ -43,7 +43,7 @@ struct GapHit
 struct GapHits
 {
   vtkSMPThreadLocal<std::vector<GapHit>> Found;  // each thread's, in the order found
-  // Within FindRayConstraints only (released at its end):
+  // (All within a frame's FindRayConstraints only, released at its end.)
   std::vector<int32_t> Slot;   // per thread list and pixel: its count, then its next slot
   std::vector<int32_t> Start;  // per pixel, its first hit in Sorted
   std::vector<GapHit> Sorted;  // by pixel
@@ -511,9 +511,10 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
   // left out: a ray meets them first or last, so they begin or end no gap
   // (the outer walls of a channel or a box-shaped domain: most hits).
   const RayFrame& rf = *static_cast<const RayFrame*>(frame);
-  // (The threads' hits are kept between frames, as every per-frame
-  // buffer: 1-3 bytes a tetrahedron on Blunt Fin and Oxygen Post, ~300 on
-  // SPX, whose boundary is all gap; the hits by pixel are a frame's own.)
+  // (The hits are a frame's own, released at the end: kept, they would
+  // weigh ~15 bytes a tetrahedron on Blunt Fin, past the 200 of issue 7
+  // with the rest, and ~400 on SPX, whose boundary is all gap; keeping
+  // them saves ~0.5 ms a frame there.)
   if (!this->Hits)
   {
     this->Hits.reset(new GapHits);
@@ -656,9 +657,6 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
   }
   const size_t nlists = lists.size();
   const size_t span = highest >= lowest ? static_cast<size_t>(highest - lowest) + 1 : 0;
-  // (The counts and the hits by pixel are a frame's own: kept, they would
-  // weigh ~13 bytes a tetrahedron on Blunt Fin, and they are a few
-  // percent of the gap relations' time.)
   struct Release
   {
     GapHits& Gaps;
@@ -667,6 +665,10 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
       std::vector<int32_t>().swap(this->Gaps.Slot);
       std::vector<int32_t>().swap(this->Gaps.Start);
       std::vector<GapHit>().swap(this->Gaps.Sorted);
+      for (std::vector<GapHit>& found : this->Gaps.Found)
+      {
+        std::vector<GapHit>().swap(found);
+      }
     }
   } release{ gaps };
   gaps.Start.resize(span + 1);
