@@ -42,8 +42,8 @@ struct GapHit
 };
 struct GapHits
 {
+  // (All filled and released within a frame's FindRayConstraints.)
   vtkSMPThreadLocal<std::vector<GapHit>> Found;  // each thread's, in the order found
-  // (All within a frame's FindRayConstraints only, released at its end.)
   std::vector<int32_t> Slot;   // per thread list and pixel: its count, then its next slot
   std::vector<int32_t> Start;  // per pixel, its first hit in Sorted
   std::vector<GapHit> Sorted;  // by pixel
