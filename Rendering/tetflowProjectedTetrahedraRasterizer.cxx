@@ -739,7 +739,9 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
         }
         else
         {
-          if (left >= 0 && left != h->Tet)
+          // (Neighbouring pixels mostly repeat a pair: kept once in a row,
+          // the list to sort and deduplicate is a fraction of the pixels.)
+          if (left >= 0 && left != h->Tet && (out.empty() || out.back() != std::make_pair(left, h->Tet)))
           {
             out.emplace_back(left, h->Tet);
           }
@@ -1253,8 +1255,10 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
     this->Ahead->Batch.SawOpaque = false;
     // Caught up with the sort: raster the tile with the most items waiting
     // (a prefix of its list, which grows in order; front to back, the rest
-    // composites under it later), at most 256 of them, so that the sort's
-    // end waits little.  Whether there was one worth it.
+    // composites under it later), at most 256 of them, 32 at a time, and
+    // none more once the sort is done, so that the sort's end waits little
+    // (SPX's large tetrahedra made 256 of them ~2 ms).  Whether there was
+    // one worth it.
     auto rasterAhead = [&] {
       int best = -1;
       int64_t most = 63;
@@ -1270,10 +1274,20 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
       {
         return false;
       }
-      const int32_t last = this->TileFrom[best] + static_cast<int32_t>(std::min<int64_t>(most, 256));
-      RasterTileItems(ctx, *this->Ahead, best, this->TileFrom[best], last);
+      const int32_t end = this->TileFrom[best] + static_cast<int32_t>(std::min<int64_t>(most, 256));
+      int32_t at = this->TileFrom[best];
+      while (at < end)
+      {
+        const int32_t next = std::min(end, at + 32);
+        RasterTileItems(ctx, *this->Ahead, best, at, next);
+        at = next;
+        if (sort->PeekOrder() >= nt)
+        {
+          break;
+        }
+      }
       this->Ahead->Batch.Flush(tf, rgba);
-      this->TileFrom[best] = last;
+      this->TileFrom[best] = at;
       return true;
     };
     for (vtkIdType done = 0; done < nt;)
