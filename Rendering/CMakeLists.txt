@@ -40,7 +40,8 @@ if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif ()
 
 # The scalar and AVX2 kernels of the scan conversion and of its set-up give
-# the same bits only if neither fuses a multiply and an add.
+# the same bits only if both fuse the same multiplies and adds: those the
+# code fuses itself (std::fma, _mm256_fmadd_ps), no others.
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(tetflowScanConversion.cxx tetflowProjectedTetrahedraRasterizer.cxx
     PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi")

@@ -130,6 +130,19 @@ int CandidatePixels(const ScanSetup& p, int width, ScanScratch& scratch)
   return n;
 }
 
+// a * b + c as both kernels compute it: fused for the float planes (the
+// AVX2 kernel's instruction; std::fma, correctly rounded on every
+// processor, in the scalar one: the same bits), unfused for the double
+// planes (as ScanExactAVX2, which runs where float cannot place a face).
+inline float MulAdd(float a, float b, float c)
+{
+  return std::fma(a, b, c);
+}
+inline double MulAdd(double a, double b, double c)
+{
+  return a * b + c;
+}
+
 // The scalar kernel, over planes in float (the setup's: the same
 // operations as the AVX2 kernel's, so the same fragments) or in double
 // (ScanSetup::Exact, for the tetrahedra float cannot place).
@@ -138,6 +151,8 @@ void ScanScalar(const Planes& p, const ScanTarget& target, const ScanScratch& sc
   FragmentBatch& batch, int64_t& count)
 {
   using Real = typename std::remove_cv<typename std::remove_reference<decltype(p.TRef)>::type>::type;
+  // f[0] + f[2] dj + f[1] di, in the AVX2 kernels' order.
+  auto Affine = [](const Real* f, Real di, Real dj) { return MulAdd(f[1], di, MulAdd(f[2], dj, f[0])); };
   for (int k = 0; k < n; ++k)
   {
     const Real di = scratch.DI[k], dj = scratch.DJ[k];
@@ -147,8 +162,8 @@ void ScanScalar(const Planes& p, const ScanTarget& target, const ScanScratch& sc
     bool empty = false;
     for (int m = 0; m < 4; ++m)
     {
-      const Real num = (p.Num[m][0] + p.Num[m][2] * dj) + p.Num[m][1] * di;
-      const Real den = (p.Den[m][0] + p.Den[m][2] * dj) + p.Den[m][1] * di;
+      const Real num = Affine(p.Num[m], di, dj);
+      const Real den = Affine(p.Den[m], di, dj);
       const Real t = num / den;
       if (den > Real(0))
       {
@@ -167,9 +182,9 @@ void ScanScalar(const Planes& p, const ScanTarget& target, const ScanScratch& sc
     {
       continue;
     }
-    const Real s = (p.S[0] + p.S[2] * dj) + p.S[1] * di;
-    const Real ds = (p.T[0] + p.T[2] * dj) + p.T[1] * di;
-    const float front = static_cast<float>(s + lo * ds), back = static_cast<float>(s + hi * ds);
+    const Real s = Affine(p.S, di, dj);
+    const Real ds = Affine(p.T, di, dj);
+    const float front = static_cast<float>(MulAdd(lo, ds, s)), back = static_cast<float>(MulAdd(hi, ds, s));
     const float length = static_cast<float>((hi - lo) * target.RayLength[pix]);
     if (!std::isfinite(front) || !std::isfinite(back) || !std::isfinite(length))
     {
@@ -187,9 +202,7 @@ void ScanScalar(const Planes& p, const ScanTarget& target, const ScanScratch& sc
 #ifdef TETFLOW_AVX2_PATH
 TETFLOW_AVX2 inline __m256 Affine8(const float* f, __m256 di, __m256 dj)
 {
-  return _mm256_add_ps(
-    _mm256_add_ps(_mm256_set1_ps(f[0]), _mm256_mul_ps(_mm256_set1_ps(f[2]), dj)),
-    _mm256_mul_ps(_mm256_set1_ps(f[1]), di));
+  return _mm256_fmadd_ps(_mm256_set1_ps(f[1]), di, _mm256_fmadd_ps(_mm256_set1_ps(f[2]), dj, _mm256_set1_ps(f[0])));
 }
 
 // SilhouetteSegments for all six pairs at once, without branches: the
@@ -457,8 +470,8 @@ TETFLOW_AVX2 void ScanAVX2(const ScanSetup& p, const ScanTarget& target, ScanScr
     valid = _mm256_and_ps(valid, _mm256_cmp_ps(alpha, opaque, _CMP_LT_OQ));
     const __m256 s = Affine8(p.S, di, dj);
     const __m256 ds = Affine8(p.T, di, dj);
-    const __m256 front = _mm256_add_ps(s, _mm256_mul_ps(lo, ds));
-    const __m256 back = _mm256_add_ps(s, _mm256_mul_ps(hi, ds));
+    const __m256 front = _mm256_fmadd_ps(lo, ds, s);
+    const __m256 back = _mm256_fmadd_ps(hi, ds, s);
     const __m256 length = _mm256_mul_ps(_mm256_sub_ps(hi, lo), rayLength);
     // Overflowed view arithmetic (absurd coordinates): no fragment.
     valid = _mm256_and_ps(valid, _mm256_cmp_ps(_mm256_and_ps(front, absMask), infinity, _CMP_LT_OQ));

@@ -24,8 +24,9 @@
 // tetrahedron's own size, so float keeps ~7 digits of the segment's length
 // even far from the camera.  The AVX2 kernel does eight pixels of the list
 // at once and writes the fragments it finds packed into the batch; the scalar
-// kernel does the same operations in the same order (no fused
-// multiply-adds, exact division), so both find the same fragments.  The
+// kernel does the same operations in the same order (the same fused
+// multiply-adds, through std::fma, and no others; exact division), so both
+// find the same fragments.  The
 // few tetrahedra whose faces float cannot place well enough (nearly
 // edge-on to the rays) go through a double kernel instead, in both.
 
