@@ -1138,10 +1138,16 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
   ctx.Height = height;
   ctx.TileSize = ts;
   ctx.TilesX = tilesX;
-  auto forTilesOf = [ts, tilesX](const int16_t* box, auto&& visit) {
-    for (int y = box[1] / ts; y <= box[3] / ts; ++y)
+  // A box's tiles (its corners are >= 0); by a shift where the tile size is
+  // a power of two, as by default (four integer divisions a box were ~3 %
+  // of Oxygen Post's frame).
+  const int tileShift = (ts & (ts - 1)) == 0 ? __builtin_ctz(static_cast<unsigned>(ts)) : -1;
+  auto forTilesOf = [ts, tilesX, tileShift](const int16_t* box, auto&& visit) {
+    auto tileOf = [ts, tileShift](int v) { return tileShift >= 0 ? v >> tileShift : v / ts; };
+    const int tx0 = tileOf(box[0]), tx1 = tileOf(box[2]), ty1 = tileOf(box[3]);
+    for (int y = tileOf(box[1]); y <= ty1; ++y)
     {
-      for (int x = box[0] / ts; x <= box[2] / ts; ++x)
+      for (int x = tx0; x <= tx1; ++x)
       {
         visit(y * tilesX + x);
       }
