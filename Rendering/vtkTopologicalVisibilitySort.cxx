@@ -5,9 +5,11 @@
 #include "vtkCircumsphereVisibilitySort.h"
 
 #include "vtkObjectFactory.h"
+#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <array>
 #include <climits>
 #include <cstring>
 #include <functional>
@@ -312,10 +314,20 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
   // The depth keys (power distances) and their buckets for the ready queue.
   vtkCircumsphereVisibilitySort::ComputeKeys(mesh, view, this->Keys);
   float lowest = std::numeric_limits<float>::infinity(), highest = -lowest;
-  for (const float key : this->Keys)
+  // (In parallel: a serial pass over a million keys is a millisecond.)
+  vtkSMPThreadLocal<std::array<float, 2>> ranges(std::array<float, 2>{ lowest, highest });
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    std::array<float, 2>& range = ranges.Local();
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      range[0] = std::min(range[0], this->Keys[t]);
+      range[1] = std::max(range[1], this->Keys[t]);
+    }
+  });
+  for (const std::array<float, 2>& range : ranges)
   {
-    lowest = std::min(lowest, key);
-    highest = std::max(highest, key);
+    lowest = std::min(lowest, range[0]);
+    highest = std::max(highest, range[1]);
   }
   const size_t buckets = static_cast<size_t>(std::min<vtkIdType>(65536, std::max<vtkIdType>(64, n)));
   const double toBucket = highest > lowest ? static_cast<double>(buckets - 1) / (double(highest) - lowest) : 0.0;
@@ -411,11 +423,22 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
   // (Found from the bytes of Source, not from the records' 28: the
   // serial loop waits on this pass.  A ray constraint may have given one
   // an in-degree.)
-  for (vtkIdType t = 0; t < n; ++t)
+  // Eight bytes at a time: most words hold no first cell.
+  const uint8_t* source = this->Source.data();
+  for (vtkIdType t0 = 0; t0 < n; t0 += 8)
   {
-    if (this->Source[t] && cells[t].InDegree == 0)
+    uint64_t word = 0;
+    std::memcpy(&word, source + t0, static_cast<size_t>(std::min<vtkIdType>(8, n - t0)));
+    if (word == 0)
     {
-      ready.Push(static_cast<int32_t>(t));
+      continue;
+    }
+    for (vtkIdType t = t0; t < std::min<vtkIdType>(n, t0 + 8); ++t)
+    {
+      if (source[t] && cells[t].InDegree == 0)
+      {
+        ready.Push(static_cast<int32_t>(t));
+      }
     }
   }
   // Every cell's slot now, written through a plain pointer (a vector's
