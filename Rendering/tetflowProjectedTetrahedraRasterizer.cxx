@@ -33,31 +33,6 @@ struct TileThreads
   vtkSMPThreadLocal<RasterThread> Local;
 };
 
-// Where a pixel's ray meets a boundary face that can begin or end a gap.
-struct GapHit
-{
-  int32_t Pixel;
-  float T;
-  int32_t Tet;  // >= 0 entering, -(tet + 1) leaving
-};
-struct GapHits
-{
-  // (All filled and released within a frame's FindRayConstraints.)
-  vtkSMPThreadLocal<std::vector<GapHit>> Found;  // each thread's, in the order found
-  std::vector<int32_t> Slot;   // per thread list and pixel: its count, then its next slot
-  std::vector<int32_t> Start;  // per pixel, its first hit in Sorted
-  std::vector<GapHit> Sorted;  // by pixel
-  size_t Bytes()  // (not const: vtkSMPThreadLocal has no const iteration)
-  {
-    size_t bytes = VectorBytes(this->Slot, this->Start, this->Sorted);
-    for (const auto& found : this->Found)
-    {
-      bytes += VectorBytes(found);
-    }
-    return bytes;
-  }
-};
-
 ProjectedTetrahedraRasterizer::ProjectedTetrahedraRasterizer() = default;
 ProjectedTetrahedraRasterizer::~ProjectedTetrahedraRasterizer() = default;
 
@@ -511,23 +486,20 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
   // left out: a ray meets them first or last, so they begin or end no gap
   // (the outer walls of a channel or a box-shaped domain: most hits).
   const RayFrame& rf = *static_cast<const RayFrame*>(frame);
-  // (The hits are a frame's own, released at the end: kept, they would
-  // weigh ~15 bytes a tetrahedron on Blunt Fin, past the 200 of issue 7
-  // with the rest, and ~400 on SPX, whose boundary is all gap; keeping
-  // them saves ~0.5 ms a frame there.)
-  if (!this->Hits)
+  struct Hit
   {
-    this->Hits.reset(new GapHits);
-  }
-  GapHits& gaps = *this->Hits;
-  using Hit = GapHit;
-  for (std::vector<Hit>& found : gaps.Found)
-  {
-    found.clear();
-  }
+    int32_t Pixel;
+    float T;
+    int32_t Tet;  // >= 0 entering, -(tet + 1) leaving
+  };
+  // (The hits are a frame's own: kept, they would weigh ~15 bytes a
+  // tetrahedron on Blunt Fin, past the 200 of issue 7 with the rest, and
+  // ~400 on SPX, whose boundary is all gap; keeping them saves ~0.5 ms a
+  // frame there.)
+  vtkSMPThreadLocal<std::vector<Hit>> local;
   const std::vector<int32_t>& boundary = mesh.GapFaces();
   vtkSMPTools::For(0, static_cast<vtkIdType>(boundary.size()), [&](vtkIdType begin, vtkIdType end) {
-    std::vector<Hit>& hits = gaps.Found.Local();
+    std::vector<Hit>& hits = local.Local();
     for (vtkIdType b = begin; b < end; ++b)
     {
       // The faces are scattered over the mesh's arrays: fetch ahead, the
@@ -645,7 +617,7 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
   std::vector<std::vector<Hit>*> lists;
   size_t total = 0;
   int32_t lowest = INT32_MAX, highest = -1;
-  for (auto& h : gaps.Found)
+  for (auto& h : local)
   {
     lists.push_back(&h);
     total += h.size();
@@ -657,26 +629,12 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
   }
   const size_t nlists = lists.size();
   const size_t span = highest >= lowest ? static_cast<size_t>(highest - lowest) + 1 : 0;
-  struct Release
-  {
-    GapHits& Gaps;
-    ~Release()
-    {
-      std::vector<int32_t>().swap(this->Gaps.Slot);
-      std::vector<int32_t>().swap(this->Gaps.Start);
-      std::vector<GapHit>().swap(this->Gaps.Sorted);
-      for (std::vector<GapHit>& found : this->Gaps.Found)
-      {
-        std::vector<GapHit>().swap(found);
-      }
-    }
-  } release{ gaps };
-  gaps.Start.resize(span + 1);
-  gaps.Slot.assign(nlists * span, 0);
+  std::vector<int32_t> start(span + 1);  // per pixel, its first hit in sorted
+  std::vector<int32_t> slots(nlists * span, 0);  // per list and pixel: its count, then its next slot
   vtkSMPTools::For(0, static_cast<vtkIdType>(nlists), 1, [&](vtkIdType lb, vtkIdType le) {
     for (vtkIdType l = lb; l < le; ++l)
     {
-      int32_t* count = gaps.Slot.data() + l * span;
+      int32_t* count = slots.data() + l * span;
       for (const Hit& hit : *lists[l])
       {
         ++count[hit.Pixel - lowest];
@@ -686,22 +644,22 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
   int32_t at = 0;
   for (size_t pix = 0; pix < span; ++pix)
   {
-    gaps.Start[pix] = at;
+    start[pix] = at;
     for (size_t l = 0; l < nlists; ++l)
     {
-      int32_t& slot = gaps.Slot[l * span + pix];
+      int32_t& slot = slots[l * span + pix];
       const int32_t count = slot;
       slot = at;
       at += count;
     }
   }
-  gaps.Start[span] = at;
-  gaps.Sorted.resize(total);
-  Hit* const base = gaps.Sorted.data();  // (nothing indexed when empty)
+  start[span] = at;
+  std::vector<Hit> sorted(total);
+  Hit* const base = sorted.data();  // (nothing indexed when empty)
   vtkSMPTools::For(0, static_cast<vtkIdType>(nlists), 1, [&](vtkIdType lb, vtkIdType le) {
     for (vtkIdType l = lb; l < le; ++l)
     {
-      int32_t* slot = gaps.Slot.data() + l * span;
+      int32_t* slot = slots.data() + l * span;
       for (const Hit& hit : *lists[l])
       {
         base[slot[hit.Pixel - lowest]++] = hit;
@@ -713,8 +671,8 @@ void ProjectedTetrahedraRasterizer::FindRayConstraints(
     std::vector<std::pair<int32_t, int32_t>>& out = found.Local();
     for (vtkIdType pix = begin; pix < end; ++pix)
     {
-      Hit* first = base + gaps.Start[pix];
-      Hit* last = base + gaps.Start[pix + 1];
+      Hit* first = base + start[pix];
+      Hit* last = base + start[pix + 1];
       if (last - first < 2)
       {
         continue;  // no leaving followed by entering
@@ -774,10 +732,6 @@ size_t ProjectedTetrahedraRasterizer::MemoryBytes() const
     {
       held += sizeof(RasterThread) + VectorBytes(s.Scratch.DI, s.Scratch.DJ, s.Scratch.Pixel);
     }
-  }
-  if (this->Hits)
-  {
-    held += this->Hits->Bytes();
   }
   return held + VectorBytes(this->Constraints, this->Screen, this->NearClip, this->FarClip,
     this->Order, this->PixelBox, this->Clipped, this->TileStart, this->TileFrom, this->TileItems,

@@ -40,7 +40,6 @@ namespace tetflow
 struct PreparedMesh;
 struct RasterThread;
 struct TileThreads;
-struct GapHits;
 
 struct FrameStatistics
 {
@@ -87,7 +86,6 @@ private:
   // the RayFrame of this render), for sorts that use them.
   void FindRayConstraints(const PreparedMesh& mesh, const void* frame, int width, int height);
   std::vector<std::pair<int32_t, int32_t>> Constraints;
-  std::unique_ptr<GapHits> Hits;  // the boundary faces' hits, kept between frames
 
   // Per-frame buffers, kept between frames to avoid allocation.
   std::vector<double> Screen;   // x, y per point (pixel units, centre of pixel i at x = i)
