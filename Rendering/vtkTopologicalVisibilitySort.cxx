@@ -140,6 +140,7 @@ struct DepthQueue
 // What the face sides read: the mesh and the view.
 struct FaceSideInputs
 {
+  const tetflow::PreparedMesh* Mesh;
   const double* Points;
   const int32_t* Tets;
   const uint8_t* Codes;  // PreparedMesh::InteriorFaces
@@ -159,13 +160,7 @@ void FaceSides(const FaceSideInputs& in, vtkIdType t0, vtkIdType t1, uint8_t* si
   {
     const int32_t* v = &in.Tets[4 * t];
     double p[4][3];
-    for (int m = 0; m < 4; ++m)
-    {
-      const double* x = &in.Points[3 * static_cast<size_t>(v[m])];
-      p[m][0] = x[0];
-      p[m][1] = x[1];
-      p[m][2] = x[2];
-    }
+    in.Mesh->TetPoints(t, p);
     unsigned behind = 0, inFront = 0;
     for (int k = 0; k < 4; ++k)
     {
@@ -343,6 +338,7 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
   // follow the mesh, which a mesher leaves in no order the processor can
   // predict).
   FaceSideInputs in;
+  in.Mesh = &mesh;
   in.Points = mesh.Points.data();
   in.Tets = mesh.Tets.data();
   in.Codes = faces.data();
