@@ -500,6 +500,8 @@ const std::vector<int32_t>& PreparedMesh::Neighbors() const
     for (vtkIdType t = begin; t < end; ++t)
     {
       const int32_t* v = &this->Tets[4 * t];
+      double p[4][3];
+      this->TetPoints(t, p);
       for (int k = 0; k < 4; ++k)
       {
         const int rank = (v[0] < v[k]) + (v[1] < v[k]) + (v[2] < v[k]) + (v[3] < v[k]);
@@ -511,8 +513,7 @@ const std::vector<int32_t>& PreparedMesh::Neighbors() const
           {
             continue;
           }
-          double p[4][3], nrm[3];
-          this->TetPoints(t, p);
+          double nrm[3];
           const double* a = p[FaceNormal(p, v, k, nrm)];
           const double* o = p[k];
           const double d = nrm[0] * (o[0] - a[0]) + nrm[1] * (o[1] - a[1]) + nrm[2] * (o[2] - a[2]);
