@@ -221,7 +221,22 @@ TETFLOW_AVX2 int SinglePieceIntegral8(const FloatTables& tf, __m256 sf, __m256 s
   const __m256 w = _mm256_sub_ps(sf, start);
   const __m256 ds = _mm256_sub_ps(sb, sf);
   __m256 front[4], back[4], value[4], slope[4];
-  Pieces8(tf, index, value, slope);
+  // Eight lanes in one interval (most groups of a fine mesh: one
+  // tetrahedron's pixels): its eight values broadcast, no transpose.
+  const __m256i at = _mm256_load_si256(reinterpret_cast<const __m256i*>(index));
+  if (_mm256_movemask_epi8(_mm256_cmpeq_epi32(at, _mm256_set1_epi32(index[0]))) == -1)
+  {
+    const float* piece = tf.Piece + 8 * static_cast<size_t>(index[0]);
+    for (int c = 0; c < 4; ++c)
+    {
+      value[c] = _mm256_broadcast_ss(piece + c);
+      slope[c] = _mm256_broadcast_ss(piece + 4 + c);
+    }
+  }
+  else
+  {
+    Pieces8(tf, index, value, slope);
+  }
   for (int c = 0; c < 4; ++c)
   {
     front[c] = _mm256_fmadd_ps(w, slope[c], value[c]);
@@ -366,14 +381,31 @@ TETFLOW_AVX2 void IntegrateAVX2(const TransferFunction& tf, FragmentBatch& b)
   alignas(32) int32_t index[FragmentBatch::Capacity];
   alignas(32) float start[FragmentBatch::Capacity];
   uint8_t simple[FragmentBatch::Capacity / 8];
+  // A group's fragments mostly lie in the interval of the group before's
+  // last (one tetrahedron's pixels, in one interval of the function): that
+  // interval is tried first, its ends broadcast (no gathers); where any
+  // lane is outside it, the group is looked up.
+  int32_t guess = 0;
   for (int k = 0; k < n8; k += 8)
   {
+    const __m256 sf = _mm256_loadu_ps(b.Front + k), sb = _mm256_loadu_ps(b.Back + k);
+    const __m256 gs = _mm256_broadcast_ss(tables.Start + guess), gn = _mm256_broadcast_ss(tables.Next + guess);
+    const __m256 below = guess == 0 ? _mm256_castsi256_ps(_mm256_set1_epi32(-1)) : _mm256_setzero_ps();
+    const __m256 in = _mm256_and_ps(_mm256_and_ps(_mm256_cmp_ps(sf, gn, _CMP_LT_OQ), _mm256_cmp_ps(sb, gn, _CMP_LT_OQ)),
+      _mm256_or_ps(below, _mm256_and_ps(_mm256_cmp_ps(sf, gs, _CMP_GE_OQ), _mm256_cmp_ps(sb, gs, _CMP_GE_OQ))));
+    if (_mm256_movemask_ps(in) == 0xFF)
+    {
+      simple[k / 8] = 0xFF;
+      _mm256_store_si256(reinterpret_cast<__m256i*>(index + k), _mm256_set1_epi32(guess));
+      _mm256_store_ps(start + k, gs);
+      continue;
+    }
     __m256i i8;
     __m256 s8;
-    simple[k / 8] = static_cast<uint8_t>(
-      SinglePieceLookup8(tables, _mm256_loadu_ps(b.Front + k), _mm256_loadu_ps(b.Back + k), i8, s8));
+    simple[k / 8] = static_cast<uint8_t>(SinglePieceLookup8(tables, sf, sb, i8, s8));
     _mm256_store_si256(reinterpret_cast<__m256i*>(index + k), i8);
     _mm256_store_ps(start + k, s8);
+    guess = index[k + 7];
   }
   for (int k = 0; k < n8; k += 8)
   {

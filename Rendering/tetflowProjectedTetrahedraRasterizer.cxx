@@ -1182,6 +1182,9 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
       forTilesOf(box, [&](int tile) { ++count[tile]; });
     }
   };
+  // (The boxes and classes are the projection's: their time is counted
+  // there, not in the sort's.)
+  const double boxesStart = Now();
   {
     // The boxes and classes first, on both cores: the serial phase then
     // runs without their memory traffic beside it.
@@ -1196,6 +1199,8 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
       classes.Triangles += t.Triangles;
     }
   }
+  const double boxesSeconds = Now() - boxesStart;
+  stats.ProjectSeconds += boxesSeconds;
   bool binned = false, fits = true;
   sort->SetConcurrentWork([&] {
     this->ChunkCount.assign(ntiles, 0);
@@ -1276,7 +1281,7 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
   sort->SetRayConstraints(nullptr);
   stats.RayConstraints = static_cast<vtkIdType>(this->Constraints.size());
   stats.CycleBreaks = sort->GetNumberOfCycleBreaks();
-  stats.SortSeconds = Now() - t0;
+  stats.SortSeconds = Now() - t0 - boxesSeconds;
   if (this->Progress)
   {
     this->Progress(0.3);

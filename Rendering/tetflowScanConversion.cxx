@@ -19,11 +19,13 @@ constexpr float Opaque = FragmentBatch::Opaque;
 // row is spanned by the crossings of the six vertex-to-vertex segments
 // (the hull's edges are among them, and every crossing lies in the hull).
 // A segment crosses row y if y is within its ends' y; at x = u + (y - u_y)
-// slope (a horizontal one: both ends).  A rectangle of eight pixels or
-// fewer (half the tile items of a fine mesh) is tested whole, in row order:
-// the hull would save no vector of eight, only cost its set-up (the plane
-// test alone decides which pixels the tetrahedron covers; the hull only
-// spares testing pixels it does not).  The scalar and AVX2 versions do the
+// slope (a horizontal one: both ends).  A rectangle of 32 pixels or fewer
+// (most tile items of a fine mesh) is tested whole, in row order: the hull
+// would spare a vector of eight or two at most, for the price of its
+// set-up (the plane test alone decides which pixels the tetrahedron
+// covers; the hull only spares testing pixels it does not).  Measured
+// against 8, 16, 64 and 128: 32 was fastest or tied on Blunt Fin, Oxygen
+// Post and SPX (-1.5 to -2.3 % a frame against 8), with the same fragments.  The scalar and AVX2 versions do the
 // same arithmetic, so both kernels test the same list and find the same
 // fragments.
 struct Segments
@@ -73,7 +75,7 @@ inline void ReserveCandidates(const ScanSetup& p, ScanScratch& scratch)
   }
 }
 
-constexpr int SmallRectangle = 8;
+constexpr int SmallRectangle = 32;
 
 int CandidatePixels(const ScanSetup& p, int width, ScanScratch& scratch)
 {
@@ -253,16 +255,19 @@ TETFLOW_AVX2 int CandidatePixelsAVX2(const ScanSetup& p, int width, ScanScratch&
   if (area <= SmallRectangle)
   {
     // Lane k: row k / columns (exact in float: (k + 1/2) / columns is at
-    // least 1/16 from an integer), column k - row * columns.
-    const __m256 k = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7);
+    // least 1/64 from an integer), column k - row * columns.
     const __m256 c = _mm256_set1_ps(static_cast<float>(columns));
-    const __m256 dj = _mm256_floor_ps(_mm256_div_ps(_mm256_add_ps(k, _mm256_set1_ps(0.5f)), c));
-    const __m256 di = _mm256_sub_ps(k, _mm256_mul_ps(dj, c));
-    _mm256_storeu_ps(scratch.DI.data(), di);
-    _mm256_storeu_ps(scratch.DJ.data(), dj);
-    const __m256i pixel = _mm256_add_epi32(_mm256_set1_epi32(p.Y0 * width + p.X0),
-      _mm256_add_epi32(_mm256_mullo_epi32(_mm256_cvttps_epi32(dj), _mm256_set1_epi32(width)), _mm256_cvttps_epi32(di)));
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(scratch.Pixel.data()), pixel);
+    for (int k0 = 0; k0 < area; k0 += 8)
+    {
+      const __m256 k = _mm256_add_ps(_mm256_set1_ps(static_cast<float>(k0)), _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7));
+      const __m256 dj = _mm256_floor_ps(_mm256_div_ps(_mm256_add_ps(k, _mm256_set1_ps(0.5f)), c));
+      const __m256 di = _mm256_sub_ps(k, _mm256_mul_ps(dj, c));
+      _mm256_storeu_ps(scratch.DI.data() + k0, di);
+      _mm256_storeu_ps(scratch.DJ.data() + k0, dj);
+      const __m256i pixel = _mm256_add_epi32(_mm256_set1_epi32(p.Y0 * width + p.X0),
+        _mm256_add_epi32(_mm256_mullo_epi32(_mm256_cvttps_epi32(dj), _mm256_set1_epi32(width)), _mm256_cvttps_epi32(di)));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(scratch.Pixel.data() + k0), pixel);
+    }
     return std::max(0, area);
   }
   Segments seg;

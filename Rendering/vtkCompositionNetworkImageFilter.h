@@ -182,9 +182,11 @@ public:
   vtkIdType GetNumberOfTriangles();
   vtkIdType GetNumberOfFragments();
   vtkIdType GetNumberOfCycleBreaks();
-  /** Seconds.  The sort's includes the gap relations, the pixel boxes and,
-   *  with the topological sort, the order's cut into tiles (done beside its
-   *  serial loop); binning is that cut after the other sorts. */
+  /** Seconds.  The sort's is the visibility order's: with the topological
+   *  sort its gap relations too, and the order's cut into tiles (done beside
+   *  its serial loop); binning is that cut after the other sorts.  The
+   *  projection's is the vertices' projection, the tetrahedra's pixel boxes
+   *  and their Shirley-Tuchman classes. */
   double GetSortTime();
   double GetProjectionTime();
   double GetBinningTime();
