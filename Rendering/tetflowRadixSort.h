@@ -1,13 +1,23 @@
 // Stable LSD radix sort of float keys (three 11-bit passes), returning the
 // permutation: O(n), about 4x faster than std::sort on a million keys.
-// Each pass histograms and scatters fixed chunks of the keys in parallel
+// Each pass scatters fixed chunks of the elements in parallel
 // (vtkSMPTools); a chunk's elements go, in their order, after those of the
 // chunks before it in each bucket, so the result is the stable order
 // whatever the number of threads.  The buffers are kept between calls.
+//
+// Every pass's counts come from one read of the keys: pass p + 1's chunks
+// are ranges of pass p's buckets (8 of them, contiguous in its output),
+// so an element's chunk in pass p + 1 is known from its own digit p, and
+// each chunk's count of each digit p + 1 can be taken before any pass
+// runs.  The passes move (key, index) pairs packed in 64 bits, the first
+// one taking the index from the position and the last writing the index
+// alone: against a histogram read of the keys before each pass and keys
+// and indices moved in separate arrays, about half the memory traffic.
 
 #ifndef tetflowRadixSort_h
 #define tetflowRadixSort_h
 
+#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 
 #include <algorithm>
@@ -20,9 +30,8 @@ namespace tetflow
 
 struct RadixSortScratch
 {
-  std::vector<uint32_t> Key, Key2;
-  std::vector<int32_t> Order2;
-  std::vector<size_t> Count;
+  std::vector<uint64_t> Pairs, Pairs2;  // (key << 32) | index
+  std::vector<uint32_t> Count;          // [pass][chunk][bucket]
 };
 
 /** order <- indices 0..n-1 sorted by ascending keys[i] (NaN last).  With
@@ -31,76 +40,149 @@ struct RadixSortScratch
 inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>& order, RadixSortScratch& scratch,
   bool coarse = false)
 {
-  constexpr int buckets = 2048;
+  constexpr int buckets = 2048, maxChunks = 8;
   const size_t n = keys.size();
-  const size_t chunks = n < 65536 ? 1 : 16;
-  const size_t chunk = (n + chunks - 1) / chunks;
-  scratch.Key.resize(n);
-  scratch.Key2.resize(n);
-  scratch.Order2.resize(n);
-  scratch.Count.resize(chunks * buckets);
+  // (Small inputs in one chunk: the counts' set-up would outweigh them.)
+  const int chunkBits = n < 65536 ? 0 : 3, chunks = 1 << chunkBits;
   order.resize(n);
-  uint32_t* k = scratch.Key.data();
-  uint32_t* k2 = scratch.Key2.data();
-  int32_t* o = order.data();
-  int32_t* o2 = scratch.Order2.data();
+  if (n == 0)
+  {
+    return;
+  }
+  // Bits 0-10, 11-21, 22-31; coarse: 10-20, 21-31.
+  const int passes = coarse ? 2 : 3;
+  const int shift[3] = { coarse ? 10 : 0, coarse ? 21 : 11, 22 };
+  const int bits[3] = { 11, coarse ? 11 : 11, 10 };
+  const size_t chunk = (n + chunks - 1) / chunks;
+  scratch.Pairs.resize(n);
+  if (passes == 3)
+  {
+    scratch.Pairs2.resize(n);
+  }
+  scratch.Count.assign(static_cast<size_t>(passes) * chunks * buckets, 0);
+  uint32_t* const count = scratch.Count.data();
+  auto countsOf = [count, chunks](int pass, int c) { return count + (static_cast<size_t>(pass) * chunks + c) * buckets; };
   // Floats to unsigned integers of the same order.
-  vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
+  auto flip = [](float f) {
+    uint32_t u;
+    std::memcpy(&u, &f, 4);
+    return u ^ (static_cast<uint32_t>(static_cast<int32_t>(u) >> 31) | 0x80000000u);
+  };
+  auto digit = [&](uint32_t u, int pass) { return (u >> shift[pass]) & ((1u << bits[pass]) - 1); };
+
+  // Counts: pass 0's by the keys' own chunks; pass p's (p > 0) by the
+  // chunk digit p - 1 puts them in, per thread, summed after.
+  struct Later
+  {
+    std::vector<uint32_t> Count;
+  };
+  vtkSMPThreadLocal<Later> later;
+  const float* const key = keys.data();
+  vtkSMPTools::For(0, chunks, 1, [&](vtkIdType cb, vtkIdType ce) {
+    Later& mine = later.Local();
+    mine.Count.resize(static_cast<size_t>(passes - 1) * chunks * buckets);
+    uint32_t* const own = mine.Count.data();
+    for (vtkIdType c = cb; c < ce; ++c)
     {
-      uint32_t u;
-      std::memcpy(&u, &keys[i], 4);
-      k[i] = (u & 0x80000000u) ? ~u : (u | 0x80000000u);
-      o[i] = static_cast<int32_t>(i);
+      uint32_t* const first = countsOf(0, static_cast<int>(c));
+      const size_t end = std::min(n, static_cast<size_t>(c + 1) * chunk);
+      for (size_t i = static_cast<size_t>(c) * chunk; i < end; ++i)
+      {
+        const uint32_t u = flip(key[i]);
+        uint32_t d = digit(u, 0);
+        ++first[d];
+        for (int p = 1; p < passes; ++p)
+        {
+          const uint32_t next = digit(u, p);
+          ++own[((static_cast<size_t>(p - 1) * chunks) + (d >> (bits[p - 1] - chunkBits))) * buckets + next];
+          d = next;
+        }
+      }
     }
   });
-  size_t* count = scratch.Count.data();
-  for (int pass = coarse ? 1 : 0; pass < 3; ++pass)
+  for (Later& l : later)
   {
-    // Bits 0-10, 11-21, 22-31; coarse: 10-20, 21-31.
-    const int shift = coarse ? 11 * pass - 1 : 11 * pass;
-    const uint32_t mask = (pass == 2 && !coarse) ? 0x3FFu : 0x7FFu;
-    vtkSMPTools::For(0, static_cast<vtkIdType>(chunks), 1, [&](vtkIdType cb, vtkIdType ce) {
-      for (vtkIdType c = cb; c < ce; ++c)
-      {
-        size_t* h = count + c * buckets;
-        std::fill(h, h + buckets, size_t(0));
-        const size_t end = std::min(n, static_cast<size_t>(c + 1) * chunk);
-        for (size_t i = static_cast<size_t>(c) * chunk; i < end; ++i)
-        {
-          ++h[(k[i] >> shift) & mask];
-        }
-      }
-    });
-    size_t sum = 0;
+    if (l.Count.empty())
+    {
+      continue;  // a thread that took no chunk
+    }
+    uint32_t* const to = countsOf(1, 0);
+    for (size_t i = 0; i < l.Count.size(); ++i)
+    {
+      to[i] += l.Count[i];
+    }
+  }
+  // Each (chunk, bucket)'s first position: the buckets in order, within a
+  // bucket the chunks in order; and where each chunk of the next pass
+  // starts (its first bucket's first position, chunk 0's).
+  size_t from[3][maxChunks + 1];
+  for (int p = 0; p < passes; ++p)
+  {
+    uint32_t sum = 0;
     for (int b = 0; b < buckets; ++b)
     {
-      for (size_t c = 0; c < chunks; ++c)
+      for (int c = 0; c < chunks; ++c)
       {
-        const size_t v = count[c * buckets + b];
-        count[c * buckets + b] = sum;
-        sum += v;
+        uint32_t& v = countsOf(p, c)[b];
+        const uint32_t here = v;
+        v = sum;
+        sum += here;
       }
     }
-    vtkSMPTools::For(0, static_cast<vtkIdType>(chunks), 1, [&](vtkIdType cb, vtkIdType ce) {
+    if (p + 1 < passes)
+    {
+      for (int c = 0; c < chunks; ++c)
+      {
+        from[p + 1][c] = countsOf(p, 0)[c << (bits[p] - chunkBits)];
+      }
+      from[p + 1][chunks] = n;
+    }
+  }
+  for (int c = 0; c <= chunks; ++c)
+  {
+    from[0][c] = std::min(n, static_cast<size_t>(c) * chunk);
+  }
+
+  uint64_t* in = nullptr;
+  uint64_t* out = scratch.Pairs.data();
+  for (int p = 0; p < passes; ++p)
+  {
+    const bool last = p + 1 == passes;
+    vtkSMPTools::For(0, chunks, 1, [&](vtkIdType cb, vtkIdType ce) {
       for (vtkIdType c = cb; c < ce; ++c)
       {
-        size_t* h = count + c * buckets;
-        const size_t end = std::min(n, static_cast<size_t>(c + 1) * chunk);
-        for (size_t i = static_cast<size_t>(c) * chunk; i < end; ++i)
+        uint32_t* const at = countsOf(p, static_cast<int>(c));
+        const size_t begin = from[p][c], end = from[p][c + 1];
+        if (p == 0)
         {
-          const size_t dst = h[(k[i] >> shift) & mask]++;
-          k2[dst] = k[i];
-          o2[dst] = o[i];
+          for (size_t i = begin; i < end; ++i)
+          {
+            const uint32_t u = flip(key[i]);
+            out[at[digit(u, 0)]++] = (static_cast<uint64_t>(u) << 32) | static_cast<uint32_t>(i);
+          }
+        }
+        else if (!last)
+        {
+          for (size_t i = begin; i < end; ++i)
+          {
+            const uint64_t v = in[i];
+            out[at[digit(static_cast<uint32_t>(v >> 32), p)]++] = v;
+          }
+        }
+        if (last)
+        {
+          // (p > 0: a single pass is never the last.)
+          int32_t* const o = order.data();
+          for (size_t i = begin; i < end; ++i)
+          {
+            const uint64_t v = in[i];
+            o[at[digit(static_cast<uint32_t>(v >> 32), p)]++] = static_cast<int32_t>(static_cast<uint32_t>(v));
+          }
         }
       }
     });
-    std::swap(k, k2);
-    std::swap(o, o2);
-  }
-  if (o != order.data())
-  {
-    std::memcpy(order.data(), o, n * sizeof(int32_t));  // (three passes: it is)
+    in = out;
+    out = out == scratch.Pairs.data() ? scratch.Pairs2.data() : scratch.Pairs.data();
   }
 }
 

@@ -121,7 +121,7 @@ vtkIdType vtkTetFlowVisibilitySort::WaitForOrder(vtkIdType have) const
 size_t vtkTetFlowVisibilitySort::MemoryBytes() const
 {
   const tetflow::RadixSortScratch& r = *this->RadixScratch;
-  return tetflow::VectorBytes(r.Key, r.Key2, r.Order2, r.Count, this->Order) + this->Mesh->MemoryBytes();
+  return tetflow::VectorBytes(r.Pairs, r.Pairs2, r.Count, this->Order) + this->Mesh->MemoryBytes();
 }
 
 void vtkTetFlowVisibilitySort::PrintSelf(ostream& os, vtkIndent indent)

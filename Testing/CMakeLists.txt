@@ -89,3 +89,10 @@ add_executable(TestInteriorFaces Cxx/TestInteriorFaces.cxx)
 target_include_directories(TestInteriorFaces PRIVATE "${CMAKE_SOURCE_DIR}/Rendering")
 target_link_libraries(TestInteriorFaces PRIVATE TetFlow::Rendering VTK::FiltersCore VTK::CommonDataModel)
 add_test(NAME Cxx.InteriorFaces COMMAND TestInteriorFaces)
+
+# C++ unit test of the radix sort behind the circumscribing-sphere and
+# centroid sorts, against std::stable_sort.
+add_executable(TestRadixSort Cxx/TestRadixSort.cxx)
+target_include_directories(TestRadixSort PRIVATE "${CMAKE_SOURCE_DIR}/Rendering")
+target_link_libraries(TestRadixSort PRIVATE VTK::CommonCore)
+add_test(NAME Cxx.RadixSort COMMAND TestRadixSort)

@@ -1,0 +1,114 @@
+// tetflow::RadixSortByKey, which orders the circumscribing-sphere and
+// centroid sorts' tetrahedra (and the topological sort's ties), against
+// std::stable_sort of the same keys: the permutation must be the stable
+// order exactly (equal keys in index order), NaN last, -0 before +0 as
+// their bits say, and in coarse mode the stable order of the keys' top 22
+// bits.  Sizes on both sides of the one-chunk limit (65536), keys spread
+// over the whole float range, few distinct values (long runs of ties),
+// a narrow range (the bulk of a view's power distances: only low bits
+// differ), and special values; every case in both modes, twice over with
+// one scratch (the buffers are reused).
+#include "tetflowRadixSort.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <numeric>
+#include <random>
+#include <vector>
+
+namespace
+{
+uint32_t OrderedBits(float f)
+{
+  uint32_t u;
+  std::memcpy(&u, &f, 4);
+  return (u & 0x80000000u) ? ~u : (u | 0x80000000u);
+}
+
+std::vector<int32_t> Reference(const std::vector<float>& keys, bool coarse)
+{
+  std::vector<int32_t> order(keys.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int32_t a, int32_t b) {
+    const uint32_t ka = OrderedBits(keys[a]) >> (coarse ? 10 : 0);
+    const uint32_t kb = OrderedBits(keys[b]) >> (coarse ? 10 : 0);
+    return ka < kb;
+  });
+  return order;
+}
+
+std::vector<float> Keys(size_t n, int kind, std::mt19937& random)
+{
+  std::vector<float> keys(n);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  for (float& k : keys)
+  {
+    switch (kind)
+    {
+      case 0:  // any magnitude and sign
+      {
+        uint32_t u = static_cast<uint32_t>(random());
+        if ((u & 0x7F800000u) == 0x7F800000u)
+        {
+          u &= ~0x00800000u;  // (no NaN or infinity here)
+        }
+        std::memcpy(&k, &u, 4);
+        break;
+      }
+      case 1:  // seven values
+        k = static_cast<float>(random() % 7) - 3.0f;
+        break;
+      case 2:  // a narrow band, as a view's power distances are
+        k = 2700.0f + 50.0f * unit(random);
+        break;
+      default:  // special values among ordinary ones
+      {
+        const int r = static_cast<int>(random() % 16);
+        k = r == 0 ? std::numeric_limits<float>::quiet_NaN()
+          : r == 1 ? std::numeric_limits<float>::infinity()
+          : r == 2 ? -std::numeric_limits<float>::infinity()
+          : r == 3 ? -0.0f
+          : r == 4 ? 0.0f
+          : r == 5 ? std::numeric_limits<float>::denorm_min()
+                   : unit(random) - 0.5f;
+      }
+    }
+  }
+  return keys;
+}
+}
+
+int main()
+{
+  std::mt19937 random(20261216);
+  tetflow::RadixSortScratch scratch;
+  int failures = 0, cases = 0;
+  for (int round = 0; round < 2; ++round)
+  {
+    for (size_t n : { size_t(0), size_t(1), size_t(2), size_t(17), size_t(4096), size_t(65535), size_t(65536),
+           size_t(65537), size_t(250001) })
+    {
+      for (int kind = 0; kind < 4; ++kind)
+      {
+        const std::vector<float> keys = Keys(n, kind, random);
+        for (bool coarse : { false, true })
+        {
+          std::vector<int32_t> order(3, 7);  // (stale contents: resized and overwritten)
+          tetflow::RadixSortByKey(keys, order, scratch, coarse);
+          ++cases;
+          if (order != Reference(keys, coarse))
+          {
+            std::printf("FAIL: n = %zu, keys of kind %d, %s: not the stable order\n", n, kind,
+              coarse ? "coarse" : "full");
+            ++failures;
+          }
+        }
+      }
+    }
+  }
+  std::printf("%d of %d cases the stable order\n", cases - failures, cases);
+  return failures == 0 ? 0 : 1;
+}
