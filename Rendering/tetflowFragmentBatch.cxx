@@ -354,6 +354,141 @@ TETFLOW_AVX2 int Integrate8(const FloatTables& tf, __m256 sf, __m256 sb, __m256 
   return _mm256_movemask_ps(fail);
 }
 
+// Integrate8 for lanes whose fragment ends at most one node past its first
+// interval (most walked fragments of a fine mesh), from the first pass's
+// interval and start: the same operations on the same values (so the same
+// bits) without looking the interval up again, and the node's values taken
+// from the two intervals' pieces, which the walk gathers.  Returns the
+// lanes that fail (to the scalar code, as Integrate8's) in bits 0-7, and
+// in bits 8-15 those that cross a second node (to Integrate8).
+TETFLOW_AVX2 int TwoPiece8(const FloatTables& tf, __m256 sf, __m256 sb, __m256 length, __m256i index,
+  __m256 start, __m256 acc[4])
+{
+  const __m256 one = cf(1.0f), zero = _mm256_setzero_ps();
+  const __m256 ds = _mm256_sub_ps(sb, sf);
+  const __m256 up = _mm256_cmp_ps(ds, zero, _CMP_GT_OQ), down = _mm256_cmp_ps(ds, zero, _CMP_LT_OQ);
+  const __m256i step = _mm256_sub_epi32(_mm256_castps_si256(down), _mm256_castps_si256(up));
+  const __m256i lastInterval = _mm256_set1_epi32(tf.LastInterval);
+  const __m256 above = _mm256_i32gather_ps(tf.Next, index, 4);
+  const __m256 belowAll = _mm256_castsi256_ps(_mm256_cmpeq_epi32(index, _mm256_setzero_si256()));
+  const __m256 settled = _mm256_and_ps(_mm256_cmp_ps(sf, above, _CMP_LT_OQ),
+    _mm256_or_ps(belowAll, _mm256_cmp_ps(sf, start, _CMP_GE_OQ)));
+  // Both intervals' pieces: this one's, and the next's in the ray's direction.
+  const __m256i index2 = _mm256_max_epi32(_mm256_setzero_si256(), _mm256_min_epi32(_mm256_add_epi32(index, step), lastInterval));
+  alignas(32) int32_t lanes[8], lanes2[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(lanes), index);
+  _mm256_store_si256(reinterpret_cast<__m256i*>(lanes2), index2);
+  __m256 base[4], slope[4], base2[4], slope2[4], value[4], next[4];
+  Pieces8(tf, lanes, base, slope);
+  Pieces8(tf, lanes2, base2, slope2);
+  for (int c = 0; c < 4; ++c)
+  {
+    value[c] = _mm256_fmadd_ps(_mm256_sub_ps(sf, start), slope[c], base[c]);
+  }
+  // The first piece: to sb, or to the node (up: the next interval's start
+  // value; down: this one's).
+  const __m256 crossUp = _mm256_and_ps(up, _mm256_cmp_ps(sb, above, _CMP_GT_OQ));
+  const __m256 notFirst = _mm256_castsi256_ps(_mm256_cmpgt_epi32(index, _mm256_setzero_si256()));
+  const __m256 crossDown = _mm256_and_ps(_mm256_and_ps(down, notFirst), _mm256_cmp_ps(sb, start, _CMP_LT_OQ));
+  const __m256 cross = _mm256_and_ps(settled, _mm256_or_ps(crossUp, crossDown));
+  const __m256 node = _mm256_blendv_ps(start, above, crossUp);
+  const __m256 u1 = _mm256_blendv_ps(one, _mm256_div_ps(_mm256_sub_ps(node, sf), _mm256_blendv_ps(one, ds, cross)), cross);
+  for (int c = 0; c < 4; ++c)
+  {
+    next[c] = _mm256_blendv_ps(_mm256_fmadd_ps(_mm256_sub_ps(sb, start), slope[c], base[c]),
+      _mm256_blendv_ps(base[c], base2[c], crossUp), cross);
+  }
+  __m256 piece = _mm256_mul_ps(length, _mm256_sub_ps(u1, zero));
+  __m256 da = _mm256_mul_ps(value[3], piece), db = _mm256_mul_ps(next[3], piece);
+  __m256 moderate = _mm256_and_ps(_mm256_cmp_ps(da, cf(2.0f), _CMP_LE_OQ), _mm256_cmp_ps(db, cf(2.0f), _CMP_LE_OQ));
+  __m256 fail = _mm256_or_ps(_mm256_andnot_ps(settled, _mm256_castsi256_ps(_mm256_set1_epi32(-1))),
+    _mm256_andnot_ps(moderate, settled));
+  __m256 live = _mm256_and_ps(settled, moderate);
+  __m256 wf, alpha;
+  PieceWeights8(da, db, live, wf, alpha);
+  __m256 wb = _mm256_sub_ps(alpha, wf);
+  __m256 remaining = _mm256_sub_ps(one, zero);
+  for (int c = 0; c < 3; ++c)
+  {
+    acc[c] = _mm256_add_ps(zero,
+      _mm256_and_ps(live, _mm256_mul_ps(remaining, _mm256_fmadd_ps(value[c], wf, _mm256_mul_ps(next[c], wb)))));
+  }
+  acc[3] = _mm256_add_ps(zero, _mm256_and_ps(live, _mm256_mul_ps(remaining, alpha)));
+  const __m256 active = _mm256_and_ps(cross, live);
+  if (!_mm256_movemask_ps(active))
+  {
+    return _mm256_movemask_ps(fail);
+  }
+  // The second piece, in the next interval, to sb (a lane that crosses
+  // another node there is left to Integrate8).
+  const __m256 start2 = _mm256_i32gather_ps(tf.Start, index2, 4), above2 = _mm256_i32gather_ps(tf.Next, index2, 4);
+  const __m256 crossUp2 = _mm256_and_ps(up, _mm256_cmp_ps(sb, above2, _CMP_GT_OQ));
+  const __m256 notFirst2 = _mm256_castsi256_ps(_mm256_cmpgt_epi32(index2, _mm256_setzero_si256()));
+  const __m256 crossDown2 = _mm256_and_ps(_mm256_and_ps(down, notFirst2), _mm256_cmp_ps(sb, start2, _CMP_LT_OQ));
+  const __m256 again = _mm256_and_ps(active, _mm256_or_ps(crossUp2, crossDown2));
+  for (int c = 0; c < 4; ++c)
+  {
+    value[c] = next[c];
+    next[c] = _mm256_fmadd_ps(_mm256_sub_ps(sb, start2), slope2[c], base2[c]);
+  }
+  piece = _mm256_mul_ps(length, _mm256_sub_ps(one, u1));
+  da = _mm256_mul_ps(value[3], piece);
+  db = _mm256_mul_ps(next[3], piece);
+  moderate = _mm256_and_ps(_mm256_cmp_ps(da, cf(2.0f), _CMP_LE_OQ), _mm256_cmp_ps(db, cf(2.0f), _CMP_LE_OQ));
+  fail = _mm256_or_ps(fail, _mm256_andnot_ps(moderate, active));
+  live = _mm256_and_ps(active, moderate);
+  PieceWeights8(da, db, live, wf, alpha);
+  wb = _mm256_sub_ps(alpha, wf);
+  remaining = _mm256_sub_ps(one, acc[3]);
+  for (int c = 0; c < 3; ++c)
+  {
+    acc[c] = _mm256_add_ps(acc[c],
+      _mm256_and_ps(live, _mm256_mul_ps(remaining, _mm256_fmadd_ps(value[c], wf, _mm256_mul_ps(next[c], wb)))));
+  }
+  acc[3] = _mm256_add_ps(acc[3], _mm256_and_ps(live, _mm256_mul_ps(remaining, alpha)));
+  return _mm256_movemask_ps(_mm256_andnot_ps(again, fail)) | (_mm256_movemask_ps(again) << 8);
+}
+
+// Eight lanes of a list of fragments from k on (a short last group padded
+// with its first); how many are real.
+inline int GroupOf(const int* list, int k, int n, int32_t f[8])
+{
+  const int lanes = std::min(8, n - k);
+  for (int lane = 0; lane < 8; ++lane)
+  {
+    f[lane] = list[k + (lane < lanes ? lane : 0)];
+  }
+  return lanes;
+}
+
+// A walk's results for the real lanes of group f: the scalar code's where
+// the lane failed, none where it is left for later, else out's.
+TETFLOW_AVX2 inline void StoreGroup(const TransferFunction& tf, FragmentBatch& b, const int32_t f[8], int lanes,
+  const __m256 out[4], int failed, int later)
+{
+  alignas(32) float result[4][8];
+  for (int c = 0; c < 4; ++c)
+  {
+    _mm256_store_ps(result[c], out[c]);
+  }
+  for (int lane = 0; lane < lanes; ++lane)
+  {
+    if (later & (1 << lane))
+    {
+      continue;
+    }
+    if (failed & (1 << lane))
+    {
+      IntegrateOne(tf, b, f[lane]);
+      continue;
+    }
+    for (int c = 0; c < 4; ++c)
+    {
+      b.Color[c][f[lane]] = result[c][lane];
+    }
+  }
+}
+
 // In passes over the batch, each a short loop whose iterations do not
 // depend on each other (so that the processor overlaps them): the
 // intervals of every fragment's ends; the one-piece integral of every
@@ -423,36 +558,57 @@ TETFLOW_AVX2 void IntegrateAVX2(const TransferFunction& tf, FragmentBatch& b)
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(left + nleft), _mm256_add_epi32(_mm256_set1_epi32(k), order));
     nleft += __builtin_popcount(static_cast<unsigned>(rest));
   }
+  // The lanes left: those within two pieces of the first pass's interval
+  // walked by TwoPiece8, the others by Integrate8.  Where most walked
+  // lanes lately crossed a second node (SPX's large tetrahedra: ~4.7
+  // pieces a walked fragment), TwoPiece8 would only add to Integrate8's
+  // work: then the batch's lanes go to Integrate8 alone, but for one batch
+  // in eight, which tries TwoPiece8 whatever the counts say, so that they
+  // follow the mesh and the view.  (Either way the same bits.)
+  int again[FragmentBatch::Capacity + 8];
+  int nagain = 0;
+  const bool sampled = (++b.Flushes & 7) == 0;
   for (int k = 0; k < nleft; k += 8)
   {
-    // Eight of the rest (the last group padded with its first).
-    alignas(32) int32_t f[8];
-    const int lanes = std::min(8, nleft - k);
-    for (int lane = 0; lane < 8; ++lane)
+    if ((k > 0 || !sampled) && b.TwoPieceLanesCrossingTwice * 4 > b.TwoPieceLanes + 64)
     {
-      f[lane] = left[k + (lane < lanes ? lane : 0)];
+      std::copy(left + k, left + nleft, again + nagain);
+      nagain += nleft - k;
+      break;
     }
+    alignas(32) int32_t f[8];
+    const int lanes = GroupOf(left, k, nleft, f);
+    const __m256i at = _mm256_load_si256(reinterpret_cast<const __m256i*>(f));
+    __m256 out[4];
+    const int bits = TwoPiece8(tables, _mm256_i32gather_ps(b.Front, at, 4), _mm256_i32gather_ps(b.Back, at, 4),
+      _mm256_i32gather_ps(b.Length, at, 4), _mm256_i32gather_epi32(index, at, 4), _mm256_i32gather_ps(start, at, 4),
+      out);
+    const int twice = (bits >> 8) & ((1 << lanes) - 1);
+    b.TwoPieceLanes += lanes;
+    b.TwoPieceLanesCrossingTwice += __builtin_popcount(static_cast<unsigned>(twice));
+    if (b.TwoPieceLanes > 8192)
+    {
+      b.TwoPieceLanes /= 2;
+      b.TwoPieceLanesCrossingTwice /= 2;
+    }
+    for (int lane = 0; lane < lanes; ++lane)
+    {
+      if (twice & (1 << lane))
+      {
+        again[nagain++] = f[lane];
+      }
+    }
+    StoreGroup(tf, b, f, lanes, out, bits & 0xFF, twice);
+  }
+  for (int k = 0; k < nagain; k += 8)
+  {
+    alignas(32) int32_t f[8];
+    const int lanes = GroupOf(again, k, nagain, f);
     const __m256i at = _mm256_load_si256(reinterpret_cast<const __m256i*>(f));
     __m256 out[4];
     const int failed = Integrate8(tables, _mm256_i32gather_ps(b.Front, at, 4), _mm256_i32gather_ps(b.Back, at, 4),
       _mm256_i32gather_ps(b.Length, at, 4), out);
-    alignas(32) float result[4][8];
-    for (int c = 0; c < 4; ++c)
-    {
-      _mm256_store_ps(result[c], out[c]);
-    }
-    for (int lane = 0; lane < lanes; ++lane)
-    {
-      if (failed & (1 << lane))
-      {
-        IntegrateOne(tf, b, f[lane]);
-        continue;
-      }
-      for (int c = 0; c < 4; ++c)
-      {
-        b.Color[c][f[lane]] = result[c][lane];
-      }
-    }
+    StoreGroup(tf, b, f, lanes, out, failed, 0);
   }
   _mm_setcsr(csr);
 }

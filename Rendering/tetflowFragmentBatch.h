@@ -42,6 +42,10 @@ struct FragmentBatch
   float Back[Capacity + Slack];    // and where it leaves
   float Length[Capacity + Slack];  // model-space length
   float Color[4][Capacity];  // the integral: premultiplied r, g, b and opacity
+  /** The walk's recent record, which picks its kernel (see Flush): lanes
+   *  walked from their first interval, of them those that crossed a second
+   *  node, and the flushes. */
+  int TwoPieceLanes = 0, TwoPieceLanesCrossingTwice = 0, Flushes = 0;
 
   bool Full() const { return this->Count == Capacity; }
   void Add(int32_t pixel, float front, float back, float length)
