@@ -7,7 +7,8 @@
 // only then composites them into the image, in the order they came (that
 // is the visibility order at every pixel).  With AVX2: first every fragment
 // within one linear piece of the transfer function, eight at a time in
-// float; then the rest walked piece by piece, eight at a time in float;
+// float; then the rest walked piece by piece, eight at a time in float
+// (those that end within two pieces by a kernel of their own);
 // pieces deeper than 2, and everything without AVX2, one at a time in the
 // scalar code, in double.  All compute the formulas of
 // tetflowRaySegmentIntegral.h; the float ones keep their thin-segment
