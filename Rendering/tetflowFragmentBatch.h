@@ -26,7 +26,9 @@ struct TransferFunction;
 
 struct FragmentBatch
 {
-  static constexpr int Capacity = 512;
+  // (1024: against 512, frames -1 % on Blunt Fin and Oxygen Post, fewer
+  // flushes to set up; 2048 and 256 slower.)
+  static constexpr int Capacity = 1024;
   // Room past Capacity for a whole vector of 8 lanes written at Count.
   static constexpr int Slack = 8;
   /** Opacity from which a pixel takes no more fragments: the composite
