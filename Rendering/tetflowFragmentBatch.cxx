@@ -398,6 +398,8 @@ TETFLOW_AVX2 int TwoPiece8(const FloatTables& tf, __m256 sf, __m256 sb, __m256 l
     next[c] = _mm256_blendv_ps(_mm256_fmadd_ps(_mm256_sub_ps(sb, start), slope[c], base[c]),
       _mm256_blendv_ps(base[c], base2[c], crossUp), cross);
   }
+  // (u1 - 0, 1 - 0 and 0 + x below are Integrate8's first piece's
+  // operations, kept so that the bits are its bits.)
   __m256 piece = _mm256_mul_ps(length, _mm256_sub_ps(u1, zero));
   __m256 da = _mm256_mul_ps(value[3], piece), db = _mm256_mul_ps(next[3], piece);
   __m256 moderate = _mm256_and_ps(_mm256_cmp_ps(da, cf(2.0f), _CMP_LE_OQ), _mm256_cmp_ps(db, cf(2.0f), _CMP_LE_OQ));

@@ -48,7 +48,8 @@ struct FragmentBatch
   /** The walk's recent record, which picks its kernel (see Flush): lanes
    *  walked from their first interval, of them those that crossed a second
    *  node, and the flushes. */
-  int TwoPieceLanes = 0, TwoPieceLanesCrossingTwice = 0, Flushes = 0;
+  int TwoPieceLanes = 0, TwoPieceLanesCrossingTwice = 0;
+  unsigned Flushes = 0;  // (wraps around)
 
   bool Full() const { return this->Count == Capacity; }
   void Add(int32_t pixel, float front, float back, float length)
