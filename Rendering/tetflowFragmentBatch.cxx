@@ -374,7 +374,8 @@ TETFLOW_AVX2 int TwoPiece8(const FloatTables& tf, __m256 sf, __m256 sb, __m256 l
   const __m256 settled = _mm256_and_ps(_mm256_cmp_ps(sf, above, _CMP_LT_OQ),
     _mm256_or_ps(belowAll, _mm256_cmp_ps(sf, start, _CMP_GE_OQ)));
   // Both intervals' pieces: this one's, and the next's in the ray's direction.
-  const __m256i index2 = _mm256_max_epi32(_mm256_setzero_si256(), _mm256_min_epi32(_mm256_add_epi32(index, step), lastInterval));
+  const __m256i index2 =
+    _mm256_max_epi32(_mm256_setzero_si256(), _mm256_min_epi32(_mm256_add_epi32(index, step), lastInterval));
   alignas(32) int32_t lanes[8], lanes2[8];
   _mm256_store_si256(reinterpret_cast<__m256i*>(lanes), index);
   _mm256_store_si256(reinterpret_cast<__m256i*>(lanes2), index2);
@@ -392,7 +393,8 @@ TETFLOW_AVX2 int TwoPiece8(const FloatTables& tf, __m256 sf, __m256 sb, __m256 l
   const __m256 crossDown = _mm256_and_ps(_mm256_and_ps(down, notFirst), _mm256_cmp_ps(sb, start, _CMP_LT_OQ));
   const __m256 cross = _mm256_and_ps(settled, _mm256_or_ps(crossUp, crossDown));
   const __m256 node = _mm256_blendv_ps(start, above, crossUp);
-  const __m256 u1 = _mm256_blendv_ps(one, _mm256_div_ps(_mm256_sub_ps(node, sf), _mm256_blendv_ps(one, ds, cross)), cross);
+  const __m256 u1 =
+    _mm256_blendv_ps(one, _mm256_div_ps(_mm256_sub_ps(node, sf), _mm256_blendv_ps(one, ds, cross)), cross);
   for (int c = 0; c < 4; ++c)
   {
     next[c] = _mm256_blendv_ps(_mm256_fmadd_ps(_mm256_sub_ps(sb, start), slope[c], base[c]),

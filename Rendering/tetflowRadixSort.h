@@ -1,12 +1,13 @@
-// Stable LSD radix sort of float keys (three 11-bit passes), returning the
-// permutation: O(n), about 4x faster than std::sort on a million keys.
+// Stable LSD radix sort of float keys (passes of 11, 11 and 10 bits),
+// returning the permutation: O(n), about 4x faster than std::sort on a
+// million keys.
 // Each pass scatters fixed chunks of the elements in parallel
 // (vtkSMPTools); a chunk's elements go, in their order, after those of the
 // chunks before it in each bucket, so the result is the stable order
 // whatever the number of threads.  The buffers are kept between calls.
 //
 // Every pass's counts come from one read of the keys: pass p + 1's chunks
-// are ranges of pass p's buckets (8 of them, contiguous in its output),
+// are ranges of pass p's buckets (up to 8, contiguous in its output),
 // so an element's chunk in pass p + 1 is known from its own digit p, and
 // each chunk's count of each digit p + 1 can be taken before any pass
 // runs.  The passes move (key, index) pairs packed in 64 bits, the first
@@ -52,7 +53,7 @@ inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>&
   // Bits 0-10, 11-21, 22-31; coarse: 10-20, 21-31.
   const int passes = coarse ? 2 : 3;
   const int shift[3] = { coarse ? 10 : 0, coarse ? 21 : 11, 22 };
-  const int bits[3] = { 11, coarse ? 11 : 11, 10 };
+  const int bits[3] = { 11, 11, 10 };
   const size_t chunk = (n + chunks - 1) / chunks;
   scratch.Pairs.resize(n);
   if (passes == 3)
@@ -61,7 +62,9 @@ inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>&
   }
   scratch.Count.assign(static_cast<size_t>(passes) * chunks * buckets, 0);
   uint32_t* const count = scratch.Count.data();
-  auto countsOf = [count, chunks](int pass, int c) { return count + (static_cast<size_t>(pass) * chunks + c) * buckets; };
+  auto countsOf = [count, chunks](int pass, int c) {
+    return count + (static_cast<size_t>(pass) * chunks + c) * buckets;
+  };
   // Floats to unsigned integers of the same order.
   auto flip = [](float f) {
     uint32_t u;

@@ -25,9 +25,9 @@ constexpr float Opaque = FragmentBatch::Opaque;
 // set-up (the plane test alone decides which pixels the tetrahedron
 // covers; the hull only spares testing pixels it does not).  Measured
 // against 8, 16, 64 and 128: 32 was fastest or tied on Blunt Fin, Oxygen
-// Post and SPX (-1.5 to -2.3 % a frame against 8), with the same fragments.  The scalar and AVX2 versions do the
-// same arithmetic, so both kernels test the same list and find the same
-// fragments.
+// Post and SPX (-1.5 to -2.3 % a frame against 8), with the same
+// fragments.  The scalar and AVX2 versions do the same arithmetic, so both
+// kernels test the same list and find the same fragments.
 struct Segments
 {
   // Other: the far end's x if horizontal, else NaN (a row's span takes
