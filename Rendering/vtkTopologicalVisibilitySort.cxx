@@ -416,7 +416,7 @@ void vtkTopologicalVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mes
   // misses.
   DepthQueue<KahnCell> ready{ RankQueue{ this->ReadyBits }, this->ReadyHead, cells };
   ready.Reset(buckets);
-  // (Found from the bytes of Source, not from the records' 28: the
+  // (Found from the bytes of Source, not from the 32-byte records: the
   // serial loop waits on this pass.  A ray constraint may have given one
   // an in-degree.)
   // Eight bytes at a time: most words hold no first cell.
