@@ -1,4 +1,5 @@
 #include "vtkCompositionNetworkImageFilter.h"
+#include "tetflowSIMD.h"
 #include "tetflowVolumeRenderEngine.h"
 
 #include "vtkCamera.h"
@@ -468,6 +469,10 @@ vtkIdType vtkCompositionNetworkImageFilter::GetNumberOfTriangles()
 vtkIdType vtkCompositionNetworkImageFilter::GetNumberOfFragments()
 {
   return this->Engine->Stats.Fragments;
+}
+bool vtkCompositionNetworkImageFilter::UsesAVX2Kernels()
+{
+  return tetflow::UsesAVX2();
 }
 vtkIdType vtkCompositionNetworkImageFilter::GetNumberOfCycleBreaks()
 {

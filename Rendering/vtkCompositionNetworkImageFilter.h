@@ -205,6 +205,12 @@ public:
   vtkIdType GetBoardFragments(int board);
   vtkIdType GetBoardTetrahedra(int board);
   double GetBoardTime(int board);
+  /** Whether the renderer's AVX2 kernels run in this process: the
+   *  processor has AVX2 and FMA, and the environment variable
+   *  TETFLOW_NO_SIMD was not set (to anything but 0) when it first asked.
+   *  Otherwise the scalar code renders (the same fragments; the integral in
+   *  double). */
+  static bool UsesAVX2Kernels();
   /** The composition network the boards' layers go through (topology,
    *  screen regions, link and compositing rates); its last timeline and
    *  frame time (boards start sending when their measured rendering is

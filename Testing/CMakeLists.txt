@@ -77,6 +77,7 @@ add_executable(TestFragmentBatch Cxx/TestFragmentBatch.cxx)
 target_include_directories(TestFragmentBatch PRIVATE "${CMAKE_SOURCE_DIR}/Rendering")
 target_link_libraries(TestFragmentBatch PRIVATE TetFlow::Rendering VTK::RenderingCore)
 add_test(NAME Cxx.FragmentBatch COMMAND TestFragmentBatch)
+set_tests_properties(Cxx.FragmentBatch PROPERTIES SKIP_RETURN_CODE 77)
 
 # C++ unit test of the piecewise-linear transfer function against VTK's.
 add_executable(TestTransferFunction Cxx/TestTransferFunction.cxx)

@@ -1,12 +1,13 @@
 // The fragment batch (step VI in batches: tetflowFragmentBatch.cxx) against
 // the double-precision segment integral it must reproduce
 // (TransferFunction::IntegrateSegment, itself checked against quadrature
-// in TestRaySegmentIntegral): random fragments over and beyond the scalar
+// in TestTransferFunction): random fragments over and beyond the scalar
 // range, transparent to opaque, crossing no node or dozens, both ways, in
 // batches of every remainder modulo eight, and pairs composited front to
 // back on one pixel.  On a processor with AVX2 this checks the float
-// kernels (thin series, Gauss-Legendre, the walk over the nodes); without,
-// the scalar path, which is the reference itself.
+// kernels (thin series, Gauss-Legendre, the walk over the nodes); without
+// (or with TETFLOW_NO_SIMD=1) the batch runs the reference itself, so the
+// test reports itself skipped (exit code 77) rather than passed.
 #include "tetflowFragmentBatch.h"
 #include "tetflowSIMD.h"
 #include "tetflowTransferFunction.h"
@@ -73,7 +74,12 @@ int main()
   Case cases[2] = { { "Cool to Warm, opacity ramp" }, { "RGB, opacity spike" } };
   CoolToWarm(cases[0].Property, lo, hi, unit);
   Spike(cases[1].Property, lo, hi, unit);
-  std::printf("kernels: %s\n", tetflow::UsesAVX2() ? "AVX2 (float)" : "scalar (double)");
+  if (!tetflow::UsesAVX2())
+  {
+    std::printf("skipped: no AVX2 kernels in this process (the scalar path is the reference itself)\n");
+    return 77;
+  }
+  std::printf("kernels: AVX2 (float)\n");
   std::mt19937 rng(1216);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   // The float kernels keep the nodes' scalars in float: a scalar within

@@ -64,7 +64,9 @@ int main()
       }
     }
   }
-  Expect(worstClosed <= 1e-7, "closed-form Psi = quadrature", worstClosed, 1e-7);
+  // (Seen: 6.6e-9.  The Gauss-Legendre rule's error is below 3e-9 on its
+  // range and FastExp's 1e-8 relative on values <= 1.)
+  Expect(worstClosed <= 2e-8, "closed-form Psi = quadrature", worstClosed, 2e-8);
 
   double worstExp = 0.0;
   for (double x = -745.0; x <= 0.0; x += 0.0137)

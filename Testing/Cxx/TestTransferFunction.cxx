@@ -14,7 +14,11 @@
 //  - no refined node is redundant: the chord from the node before it to
 //    the node after it is beyond the tolerance somewhere, so the greedy
 //    placement spends no node the bound does not need (each node costs the
-//    fragments that cross it a step of the integral's walk).
+//    fragments that cross it a step of the integral's walk);
+//  - the segment integral built on it (IntegrateSegment: colour and
+//    attenuation linear between nodes, the scalar linear along the
+//    segment, integrated exactly piece by piece) against a quadrature of
+//    the emission-absorption integral's definition, on random segments.
 #include "tetflowTransferFunction.h"
 
 #include <vtkColorTransferFunction.h>
@@ -25,6 +29,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <set>
 #include <vector>
 
@@ -74,6 +79,47 @@ double ChordError(const std::vector<double>& xs, const std::vector<double>& ref,
     }
   }
   return worst;
+}
+
+// The function's value at s in double, between its (float) node values.
+void ValueInDouble(const tetflow::TransferFunction& tf, double s, double v[4])
+{
+  const int n = static_cast<int>(tf.X.size());
+  const int i = tf.Interval(s);
+  if (i < 0 || i >= n - 1)
+  {
+    std::copy(&tf.RGBT[4 * (i < 0 ? 0 : n - 1)], &tf.RGBT[4 * (i < 0 ? 0 : n - 1)] + 4, v);
+    return;
+  }
+  const double w = (s - tf.X[i]) / (tf.X[i + 1] - tf.X[i]);
+  for (int c = 0; c < 4; ++c)
+  {
+    v[c] = tf.RGBT[4 * i + c] + w * (double(tf.RGBT[4 * i + 4 + c]) - tf.RGBT[4 * i + c]);
+  }
+}
+
+// The segment's colour and opacity from the definition, C = int c tau T
+// and alpha = 1 - T(length), T the transmittance from the front: the
+// midpoint rule on `steps` steps, each step's own attenuation exact
+// (c (1 - e^-d) T), so that it converges as h^2 where the function is
+// smooth and as h at each node crossed.
+void QuadratureOfSegment(const tetflow::TransferFunction& tf, double sf, double sb, double length, int steps,
+  double out[4])
+{
+  double depth = 0.0;
+  out[0] = out[1] = out[2] = 0.0;
+  for (int k = 0; k < steps; ++k)
+  {
+    double v[4];
+    ValueInDouble(tf, sf + (sb - sf) * (k + 0.5) / steps, v);
+    const double d = v[3] * length / steps, weight = -std::expm1(-d) * std::exp(-depth);
+    for (int c = 0; c < 3; ++c)
+    {
+      out[c] += v[c] * weight;
+    }
+    depth += d;
+  }
+  out[3] = -std::expm1(-depth);
 }
 
 struct Case
@@ -198,7 +244,33 @@ int main()
         ++redundant;
       }
     }
-    const bool ok = nodesKept && nodeError <= 1e-6 && worst <= Tolerance + Slack && redundant == 0;
+    // The segment integral: random segments within and beyond the range
+    // (constant there), crossing no node to all of them, both ways, of
+    // optical depth up to ~40; and constant-scalar ones.  The quadrature
+    // has converged (50,000 steps give the same worst error to two digits);
+    // what remains is IntegrateSegment's: its closed forms within 1e-8
+    // (TestRaySegmentIntegral), its values in float (the back value on the
+    // front's line when no node is crossed: ~6e-8 relative).  Seen: 3e-8.
+    std::mt19937 rng(1217);
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    double segmentError = 0.0;
+    for (int k = 0; k < 120; ++k)
+    {
+      const double sf = lo - 1.0 + (hi - lo + 2.0) * uniform(rng);
+      const double sb = k % 10 == 0 ? sf : (k % 3 == 0 ? sf + 0.05 * (uniform(rng) - 0.5) : lo - 1.0 + (hi - lo + 2.0) * uniform(rng));
+      const double length = k % 4 == 0 ? 0.01 * uniform(rng) : 20.0 * uniform(rng);
+      double got[4] = { 0, 0, 0, 0 }, want[4];
+      tf.IntegrateSegment(sf, sb, length, got);
+      QuadratureOfSegment(tf, sf, sb, length, 200000, want);
+      for (int ch = 0; ch < 4; ++ch)
+      {
+        segmentError = std::max(segmentError, std::fabs(got[ch] - want[ch]));
+      }
+    }
+    const double segmentBound = 1e-7;
+    const bool ok = nodesKept && nodeError <= 1e-6 && worst <= Tolerance + Slack && redundant == 0 &&
+      segmentError <= segmentBound;
+    std::printf("%-30s segment integral = quadrature within %.2g (bound %.2g)\n", c.Name, segmentError, segmentBound);
     std::printf("%-30s %4zu nodes  worst error %.3g at %.6g (bound %.3g)  VTK's nodes %s (value error %.2g)  "
                 "redundant nodes %d  %s\n",
       c.Name, n, worst, worstAt, Tolerance + Slack, nodesKept ? "kept" : "MISSING", nodeError, redundant, ok ? "ok" : "FAILED");
