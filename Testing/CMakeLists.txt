@@ -34,7 +34,9 @@ endif ()
 
 function (tetflow_python_test name script)
   add_test(NAME ${name} COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/Python/${script}" ${ARGN})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${tetflow_test_env}" TIMEOUT 900)
+  # (Exit code 77: the test reports itself skipped, e.g. the AVX2 comparisons
+  # on a processor without AVX2.)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${tetflow_test_env}" TIMEOUT 900 SKIP_RETURN_CODE 77)
 endfunction ()
 
 tetflow_python_test(Python.Readers TestReaders.py)

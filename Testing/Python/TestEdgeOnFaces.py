@@ -11,6 +11,7 @@ import subprocess
 import sys
 
 import numpy as np
+import tetflow
 
 from tetflow_testing import (BruteForceReference, check, pixel_rays, quantize_like_vtk, ray_caster_camera,
                              raycast_reference, replay_accuracy_case, tetflow_image, view_camera)
@@ -32,9 +33,16 @@ suspects = [tuple(p) for p in np.argwhere(np.abs(quantize_like_vtk(rgba) - ref).
 check((354, 252) in suspects, "the edge-on pixel (252, 354) is among the %d suspects" % len(suspects))
 worst = max(float(np.abs(brute.pixel(*ray(i, j), i=i, j=j) - rgba[j, i]).max()) for j, i in suspects)
 check(worst <= 1e-4, "%d suspect pixels: all match the brute force within 1e-4 (%.2e)" % (len(suspects), worst))
-if os.environ.get("TETFLOW_NO_SIMD") != "1":
+if os.environ.get("TETFLOW_TEST_CHILD") != "scalar":
+    if not tetflow.vtkCompositionNetworkImageFilter.UsesAVX2Kernels():
+        # The checks above ran the scalar code; the AVX2 configuration
+        # cannot run here.
+        print("skipped: the AVX2 kernels do not run here (the scalar configuration passed)")
+        sys.exit(77)
     # The scalar configuration must find the same fragments.
-    env = dict(os.environ, TETFLOW_NO_SIMD="1")
+    env = dict(os.environ, TETFLOW_NO_SIMD="1", TETFLOW_TEST_CHILD="scalar")
     out = subprocess.run([sys.executable, os.path.abspath(__file__)], env=env, capture_output=True, text=True)
     sys.stdout.write(out.stdout)
     check(out.returncode == 0, "the scalar configuration passes too" + ("" if out.returncode == 0 else ": " + out.stderr[-500:]))
+else:
+    check(not tetflow.vtkCompositionNetworkImageFilter.UsesAVX2Kernels(), "the child runs the scalar code")

@@ -19,7 +19,7 @@ import numpy as np
 import tetflow
 import vtk
 
-from tetflow_testing import check, dataset, diagonal, property_for, tetflow_image, tetrahedralize, view_camera
+from tetflow_testing import check, dataset, diagonal, fail, property_for, tetflow_image, tetrahedralize, view_camera
 
 W = H = 256
 
@@ -69,12 +69,21 @@ def frames():
     return out
 
 
-if os.environ.get("TETFLOW_NO_SIMD") == "1":
+uses_avx2 = tetflow.vtkCompositionNetworkImageFilter.UsesAVX2Kernels()
+if os.environ.get("TETFLOW_TEST_CHILD") == "scalar":
+    # The child: the scalar configuration's frames, for the parent to compare.
+    if uses_avx2:
+        fail("the child runs the scalar code")  # (stdout is the JSON)
     json.dump(frames(), sys.stdout)
     sys.exit(0)
+if not uses_avx2:
+    # Both configurations would be the scalar code: nothing to compare.
+    print("skipped: the AVX2 kernels do not run here (no AVX2 and FMA, or TETFLOW_NO_SIMD set)")
+    sys.exit(77)
 
 vector = frames()
-child = subprocess.run([sys.executable, os.path.abspath(__file__)], env=dict(os.environ, TETFLOW_NO_SIMD="1"),
+child = subprocess.run([sys.executable, os.path.abspath(__file__)],
+                       env=dict(os.environ, TETFLOW_NO_SIMD="1", TETFLOW_TEST_CHILD="scalar"),
                        capture_output=True, text=True)
 check(child.returncode == 0, "the scalar configuration runs" + ("" if child.returncode == 0 else ": " + child.stderr[-500:]))
 scalar = json.loads(child.stdout)
