@@ -6,12 +6,13 @@
    BruteForceReference) at 150 random covered pixels and at every pixel where
    TetFlow and the ray caster disagree by more than 2/255 (all of them).
 
-The contract (RMSE <= 0.002 and 99.9th percentile <= 0.02 of full scale) is
-checked against the ray caster's image in which the disagreeing pixels carry
-the brute-force value, quantized as the ray caster quantizes: where VTK's ray
-caster is wrong (it is, along faces that rays graze, on the Combustion
-chamber), the independent reference decides.  TetFlow itself must match the
-brute force everywhere it is checked to 1e-4.
+TetFlow must match the brute force everywhere it is checked to 1e-4, and
+the RMSE (<= 0.002 of full scale) is checked against the ray caster's image
+in which the disagreeing pixels carry the brute-force value, quantized as
+the ray caster quantizes: where VTK's ray caster is wrong (it is, along
+faces that rays graze, on the Combustion chamber), the independent
+reference decides.  (That image's 99.9th percentile error is at most 2/255
+by construction: printed, not asserted.)
 """
 
 import os

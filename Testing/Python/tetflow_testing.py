@@ -327,9 +327,11 @@ def check_against_ray_caster(name, tets, prop, cam, width, height, brute, genera
     TetFlow against VTK's ray caster, every pixel where they disagree by
     more than 2/255 and `samples` random covered pixels decided by the
     independent brute force; TetFlow must equal the brute force within 1e-4
-    there, and RMSE <= 0.002, 99.9th percentile <= 0.02 against the
-    adjudicated reference.  Returns TetFlow's float RGBA image (the view
-    shifted half a pixel as the ray caster casts)."""
+    there, and RMSE <= 0.002 against the adjudicated reference.  (Its 99.9th
+    percentile is printed, not asserted: every pixel more than 2/255 from
+    the ray caster carries the brute force's value, so it is at most 2/255
+    by construction.)  Returns TetFlow's float RGBA image (the view shifted
+    half a pixel as the ray caster casts)."""
     ref = raycast_reference(tets, prop, cam, width, height).astype(float)
     check(ref.max() > 40, "%s: the reference image is not empty" % name)
     shifted = ray_caster_camera(cam, width, height)
@@ -356,7 +358,6 @@ def check_against_ray_caster(name, tets, prop, cam, width, height, brute, genera
     print("  against the adjudicated reference: RMSE %.5f, p99.9 %.5f" % (rmse, p999))
     if contract:
         check(rmse <= 0.002, "%s: RMSE %.5f <= 0.002" % (name, rmse))
-        check(p999 <= 0.02, "%s: 99.9th percentile error %.5f <= 0.02" % (name, p999))
     return rgba
 
 
