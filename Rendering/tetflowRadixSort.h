@@ -35,14 +35,14 @@ struct RadixSortScratch
   std::vector<uint32_t> Count;          // [pass][chunk][bucket]
 };
 
-/** order <- indices 0..n-1 sorted by ascending keys[i] (NaN last).  With
- *  coarse, by the keys' top 22 bits only (two passes; keys within about
- *  1e-4 of each other keep their index order). */
-inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>& order, RadixSortScratch& scratch,
-  bool coarse = false)
+namespace detail
+{
+// The sort of n keys given as unsigned integers of their order, keyOf(i).
+template <typename KeyOf>
+void RadixSortOrdered(size_t n, const KeyOf& keyOf, std::vector<int32_t>& order, RadixSortScratch& scratch,
+  bool coarse, uint32_t* sortedBits, const float* carried, float* sortedCarried)
 {
   constexpr int buckets = 2048, maxChunks = 8;
-  const size_t n = keys.size();
   // (Small inputs in one chunk: the counts' set-up would outweigh them.)
   const int chunkBits = n < 65536 ? 0 : 3, chunks = 1 << chunkBits;
   order.resize(n);
@@ -65,12 +65,6 @@ inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>&
   auto countsOf = [count, chunks](int pass, int c) {
     return count + (static_cast<size_t>(pass) * chunks + c) * buckets;
   };
-  // Floats to unsigned integers of the same order.
-  auto flip = [](float f) {
-    uint32_t u;
-    std::memcpy(&u, &f, 4);
-    return u ^ (static_cast<uint32_t>(static_cast<int32_t>(u) >> 31) | 0x80000000u);
-  };
   auto digit = [&](uint32_t u, int pass) { return (u >> shift[pass]) & ((1u << bits[pass]) - 1); };
 
   // Counts: pass 0's by the keys' own chunks; pass p's (p > 0) by the
@@ -80,7 +74,6 @@ inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>&
     std::vector<uint32_t> Count;
   };
   vtkSMPThreadLocal<Later> later;
-  const float* const key = keys.data();
   vtkSMPTools::For(0, chunks, 1, [&](vtkIdType cb, vtkIdType ce) {
     Later& mine = later.Local();
     mine.Count.resize(static_cast<size_t>(passes - 1) * chunks * buckets);
@@ -91,7 +84,7 @@ inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>&
       const size_t end = std::min(n, static_cast<size_t>(c + 1) * chunk);
       for (size_t i = static_cast<size_t>(c) * chunk; i < end; ++i)
       {
-        const uint32_t u = flip(key[i]);
+        const uint32_t u = keyOf(i);
         uint32_t d = digit(u, 0);
         ++first[d];
         for (int p = 1; p < passes; ++p)
@@ -160,7 +153,7 @@ inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>&
         {
           for (size_t i = begin; i < end; ++i)
           {
-            const uint32_t u = flip(key[i]);
+            const uint32_t u = keyOf(i);
             out[at[digit(u, 0)]++] = (static_cast<uint64_t>(u) << 32) | static_cast<uint32_t>(i);
           }
         }
@@ -176,10 +169,28 @@ inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>&
         {
           // (p > 0: a single pass is never the last.)
           int32_t* const o = order.data();
-          for (size_t i = begin; i < end; ++i)
+          if (sortedBits)
           {
-            const uint64_t v = in[i];
-            o[at[digit(static_cast<uint32_t>(v >> 32), p)]++] = static_cast<int32_t>(static_cast<uint32_t>(v));
+            for (size_t i = begin; i < end; ++i)
+            {
+              const uint64_t v = in[i];
+              const uint32_t u = static_cast<uint32_t>(v >> 32), slot = at[digit(u, p)]++;
+              const uint32_t index = static_cast<uint32_t>(v);
+              o[slot] = static_cast<int32_t>(index);
+              sortedBits[slot] = u;
+              if (sortedCarried)
+              {
+                sortedCarried[slot] = carried[index];
+              }
+            }
+          }
+          else
+          {
+            for (size_t i = begin; i < end; ++i)
+            {
+              const uint64_t v = in[i];
+              o[at[digit(static_cast<uint32_t>(v >> 32), p)]++] = static_cast<int32_t>(static_cast<uint32_t>(v));
+            }
           }
         }
       }
@@ -187,6 +198,30 @@ inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>&
     in = out;
     out = out == scratch.Pairs.data() ? scratch.Pairs2.data() : scratch.Pairs.data();
   }
+}
+}
+
+/** Floats to unsigned integers of the same order (NaN above +inf). */
+inline uint32_t OrderedBits(float f)
+{
+  uint32_t u;
+  std::memcpy(&u, &f, 4);
+  return u ^ (static_cast<uint32_t>(static_cast<int32_t>(u) >> 31) | 0x80000000u);
+}
+
+/** order <- indices 0..n-1 sorted by ascending keys[i] (NaN last).  With
+ *  coarse, by the keys' top 22 bits only (two passes; keys within about
+ *  1e-4 of each other keep their index order).  If sortedBits is given
+ *  (n entries), it receives OrderedBits(keys[order[k]]) at k (equal
+ *  exactly where the floats' bits are), and sortedCarried, if given,
+ *  carried[order[k]] (read in the last pass, whose iterations overlap the
+ *  scattered reads). */
+inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>& order, RadixSortScratch& scratch,
+  bool coarse = false, uint32_t* sortedBits = nullptr, const float* carried = nullptr, float* sortedCarried = nullptr)
+{
+  const float* const key = keys.data();
+  detail::RadixSortOrdered(keys.size(), [key](size_t i) { return OrderedBits(key[i]); }, order, scratch, coarse,
+    sortedBits, carried, sortedCarried);
 }
 
 }

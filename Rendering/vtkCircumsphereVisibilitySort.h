@@ -11,8 +11,9 @@
  * for regular triangulations); for other meshes it is not (the paper's
  * Figure 5: the five tetrahedra of a split cube share one sphere).  Under
  * parallel projection the eye recedes to infinity along -d and the order
- * becomes that of d . c.  O(n) per frame with a radix sort; the spheres are
- * computed once per mesh.
+ * becomes that of d . c.  O(n) per frame with a radix sort of the keys in
+ * float, the cells whose float keys tie ordered by the rest of their
+ * double keys; the spheres are computed once per mesh.
  */
 
 #ifndef vtkCircumsphereVisibilitySort_h
@@ -34,16 +35,23 @@ public:
   size_t MemoryBytes() const override;
 #endif
 
-  /** The sort keys alone (ascending = front to back). */
-  static void ComputeKeys(
-    const tetflow::PreparedMesh& mesh, const tetflow::ViewPoint& view, std::vector<float>& keys);
+  /** The sort keys alone (ascending = front to back), in float.  With
+   *  residuals, the keys less an offset chosen from a sample (the median,
+   *  which gives the keys around it the finest steps), and each key's
+   *  rounding residual (the double key less the float one), which orders
+   *  keys that tie in float. */
+  static void ComputeKeys(const tetflow::PreparedMesh& mesh, const tetflow::ViewPoint& view,
+    std::vector<float>& keys, std::vector<float>* residuals = nullptr);
 
 protected:
   vtkCircumsphereVisibilitySort() = default;
   ~vtkCircumsphereVisibilitySort() override = default;
 
 private:
-  std::vector<float> Keys;
+  // Per cell its key and the key's rounding residual; the same in the
+  // order found (the keys as RadixSortByKey's ordered bits).
+  std::vector<float> Keys, Residuals, SortedResiduals;
+  std::vector<uint32_t> SortedBits;
   vtkCircumsphereVisibilitySort(const vtkCircumsphereVisibilitySort&) = delete;
   void operator=(const vtkCircumsphereVisibilitySort&) = delete;
 };

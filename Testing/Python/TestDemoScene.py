@@ -15,7 +15,8 @@ from vtkmodules.util import numpy_support as ns
 
 import tetflow
 from tetflow import demo
-from tetflow_testing import check, diagonal, property_for, tetflow_image, tetrahedralize, view_camera
+from tetflow_testing import (BruteForceReference, check, diagonal, pixel_rays, property_for, tetflow_image,
+                             tetrahedralize, view_camera)
 
 # The boundary: closed (every edge in exactly two triangles), one piece.
 surface = demo.boundary_surface()
@@ -108,8 +109,19 @@ for azimuth, elevation, parallel in ((-35, 25, False), (120, -40, True)):
     topo, ft = tetflow_image(dtets, dprop, cam, 160, 160, 2)
     check(fa.GetSortName() == "vtkCircumsphereVisibilitySort",
           "Delaunay demo: automatic sort is the circumsphere sort (%s)" % fa.GetSortReason())
-    d = float(np.abs(sphere - topo).max())
-    print("  topological sort: %d cycle breaks" % ft.GetNumberOfCycleBreaks())
-    check(d <= 1.0 / 255,
-          "Delaunay demo (%d tets, view %d, %d): circumsphere = topological within 1/255 (%.2e)"
-          % (dtets.GetNumberOfCells(), azimuth, elevation, d))
+    # Where the two differ, the independent brute force decides: the
+    # circumsphere sort, exact on a Delaunay mesh, must be right there.  (The
+    # topological sort's face sides are in floating point: on nearly flat
+    # slivers they can report a spurious cycle and break it; README, Known
+    # limits.)
+    differ = np.argwhere(np.abs(sphere - topo).max(axis=2) > 1e-5)
+    print("  topological sort: %d cycle breaks; %d pixels differ by more than 1e-5 (max %.2e)"
+          % (ft.GetNumberOfCycleBreaks(), len(differ), float(np.abs(sphere - topo).max())))
+    brute = BruteForceReference(dtets, dprop)
+    brute.set_view(cam, 160, 160)
+    ray = pixel_rays(cam, 160, 160)
+    worst = max([float(np.abs(brute.pixel(*ray(i, j), i=i, j=j) - sphere[j, i]).max()) for j, i in differ] + [0.0])
+    check(worst <= 1e-4,
+          "Delaunay demo (%d tets, view %d, %d): circumsphere = topological within 1e-5 but at %d pixels, "
+          "where the circumsphere sort's image = the brute force within 1e-4 (%.2e)"
+          % (dtets.GetNumberOfCells(), azimuth, elevation, len(differ), worst))

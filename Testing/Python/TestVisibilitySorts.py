@@ -7,8 +7,8 @@ import numpy as np
 import vtk
 
 import tetflow
-from tetflow_testing import (check, dataset, diagonal, property_for, render_volume, tetflow_image, tetrahedralize,
-                             view_camera)
+from tetflow_testing import (check, dataset, diagonal, order_violations, property_for, render_volume, tetflow_image,
+                             tetrahedralize, view_camera)
 
 # A Delaunay mesh of random points.
 rng = np.random.default_rng(7)
@@ -62,13 +62,32 @@ for cls in (tetflow.vtkCircumsphereVisibilitySort, tetflow.vtkTopologicalVisibil
     sort.SetCamera(camera)
     sort.SetMaxCellsReturned(1000)
     sort.InitTraversal()
-    seen = 0
-    ids = set()
+    order = []
     while True:
         cells = sort.GetNextCells()
         if cells is None:
             break
-        for k in range(cells.GetNumberOfTuples()):
-            ids.add(cells.GetValue(k))
-        seen += cells.GetNumberOfTuples()
-    check(seen == tets.GetNumberOfCells() and len(ids) == seen, "%s returns every cell once" % cls.__name__)
+        order.extend(cells.GetValue(k) for k in range(cells.GetNumberOfTuples()))
+    check(len(order) == tets.GetNumberOfCells() and len(set(order)) == len(order),
+          "%s returns every cell once" % cls.__name__)
+    if cls is not tetflow.vtkCentroidVisibilitySort:
+        # The order itself, against every interior face's relation.
+        wrong, faces = order_violations(tets, camera.GetPosition(), order)
+        check(faces > 1000 and wrong == 0, "%s: the order has every one of %d interior faces' two cells the right "
+              "way round (%d wrong)" % (cls.__name__, faces, wrong))
+
+# The topological sort's order on the hex-derived mesh, through the same
+# interface, from three views.
+sort = tetflow.vtkTopologicalVisibilitySort()
+sort.SetInput(bft)
+sort.SetMaxCellsReturned(bft.GetNumberOfCells())
+for az, el in ((30, 20), (-110, -35), (200, 60)):
+    camera = view_camera(bft, az, el)
+    sort.SetCamera(camera)
+    sort.InitTraversal()
+    cells = sort.GetNextCells()
+    order = [cells.GetValue(k) for k in range(cells.GetNumberOfTuples())]
+    wrong, faces = order_violations(bft, camera.GetPosition(), order)
+    check(len(order) == bft.GetNumberOfCells() and wrong == 0 and sort.GetNumberOfCycleBreaks() == 0,
+          "Blunt Fin, view (%d, %d): the topological order has all %d interior faces' cells the right way round "
+          "(%d wrong, %d cycle breaks)" % (az, el, faces, wrong, sort.GetNumberOfCycleBreaks()))

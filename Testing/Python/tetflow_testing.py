@@ -361,6 +361,40 @@ def check_against_ray_caster(name, tets, prop, cam, width, height, brute, genera
     return rgba
 
 
+def order_violations(tets, eye, back_to_front):
+    """Interior faces whose two tetrahedra a visibility order (cell ids,
+    back to front, as vtkVisibilitySort returns them by default) has the
+    wrong way round for a perspective eye: the tetrahedron on the eye's side
+    of the shared face must come later.  Found independently of TetFlow, in
+    numpy (faces matched by their sorted vertex ids); faces whose plane the
+    eye is within 1e-9 of its size from are left out.  Returns (violations,
+    faces checked)."""
+    X = ns.vtk_to_numpy(tets.GetPoints().GetData()).astype(float)
+    C = ns.vtk_to_numpy(tets.GetCells().GetConnectivityArray()).reshape(-1, 4).astype(np.int64)
+    n = len(C)
+    local = np.array([[1, 2, 3], [0, 2, 3], [0, 1, 3], [0, 1, 2]])
+    faces = np.sort(C[:, local], axis=2).reshape(-1, 3)            # 4 per tet, face k opposite vertex k
+    _, inverse, counts = np.unique(faces, axis=0, return_inverse=True, return_counts=True)
+    inverse = inverse.ravel()
+    shared = np.where(counts[inverse] == 2)[0]
+    by_face = shared[np.argsort(inverse[shared], kind="stable")]
+    first, second = by_face[0::2], by_face[1::2]                    # (tet * 4 + k) of each side
+    a, b = first // 4, second // 4
+    f0, f1, f2 = (X[faces[first][:, m]] for m in range(3))
+    normal = np.cross(f1 - f0, f2 - f0)
+    opposite_a = X[C[a, first % 4]]
+    side_eye = np.einsum("ij,ij->i", normal, np.asarray(eye, float) - f0)
+    side_a = np.einsum("ij,ij->i", normal, opposite_a - f0)
+    scale = np.linalg.norm(normal, axis=1) * np.linalg.norm(np.asarray(eye, float) - f0, axis=1)
+    decided = np.abs(side_eye) > 1e-9 * scale
+    eye_on_a = (side_eye > 0) == (side_a > 0)
+    position = np.empty(n, np.int64)
+    position[np.asarray(back_to_front, np.int64)] = np.arange(n)
+    a_later = position[a] > position[b]
+    wrong = decided & (eye_on_a != a_later)
+    return int(wrong.sum()), int(decided.sum())
+
+
 def pixel_rays(camera, width, height):
     """origin(i, j), direction(i, j) of pixel-centre rays, near to far plane."""
     m = vtk.vtkMatrix4x4()
