@@ -135,7 +135,8 @@ for j in range(0, n, 3):
         worst = max(worst, float(np.abs(img[j, i] - expected).max()))
         count += L > 0
 check(count > 20, "constant field: %d covered sample pixels" % count)
-check(worst < 1e-5, "constant field: closed form within 1e-5 (max error %.2e)" % worst)
+# (Seen: 1.7e-7, the float image's rounding and the float integral's.)
+check(worst < 1e-6, "constant field: closed form within 1e-6 (max error %.2e)" % worst)
 
 # Linear field, each projection class.
 scalars = [0.0, 1.0, 0.25, 0.7]
@@ -162,4 +163,5 @@ for cls, (verts, direction, up) in views.items():
             worst = max(worst, float(np.abs(img[j, i] - q).max()))
             covered += q[3] > 0
     check(covered > 10, "class %d view: %d covered sample pixels" % (cls, covered))
-    check(worst < 2e-4, "class %d view: exact integral matches quadrature within 2e-4 (max %.2e)" % (cls, worst))
+    # (Seen: up to 7.8e-7; the quadrature's own error is below 1e-8.)
+    check(worst < 3e-6, "class %d view: exact integral matches quadrature within 3e-6 (max %.2e)" % (cls, worst))

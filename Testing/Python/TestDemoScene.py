@@ -5,7 +5,8 @@ a half cylinder, meshed by TetGen.  Checked: a watertight boundary, about
 flow-like field (free stream 1 ahead of the bow shock, compressed behind
 it), the sort chosen with its reason, the scale option; and on the Delaunay
 tetrahedralization of the scene's points (CGAL) the circumscribing-sphere
-sort gives the exact topological sort's image within 1/255."""
+sort gives the exact topological sort's image within 1e-5, the brute force
+deciding any pixel where they differ more."""
 
 import math
 

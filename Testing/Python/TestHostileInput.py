@@ -79,8 +79,12 @@ inv = C.copy()
 inv[::3, [1, 2]] = inv[::3, [2, 1]]
 pre, errors = preprocess(grid_of(P, inv, S))
 img, _ = image(grid_of(P, inv, S))
-check(pre.GetNumberOfReorientedTetrahedra() >= len(C[::3]) and float(np.abs(img - ref).max()) < 1e-6,
-      "inverted: %d re-oriented, image unchanged" % pre.GetNumberOfReorientedTetrahedra())
+a, b, c, e = (P[inv[:, m]] for m in range(4))
+negative = int((np.einsum("ij,ij->i", b - a, np.cross(c - a, e - a)) < 0).sum())
+check(pre.GetNumberOfReorientedTetrahedra() == negative and negative >= len(C[::3]) and
+      float(np.abs(img - ref).max()) < 1e-6,
+      "inverted: %d re-oriented (the %d of negative volume), image unchanged" % (
+          pre.GetNumberOfReorientedTetrahedra(), negative))
 
 # Degenerate (flat) tetrahedra: counted, dropped, same image.
 flat = np.array([[C[k, 0], C[k, 1], C[k, 2], C[k, 0]] for k in range(0, 200, 7)])
@@ -107,7 +111,7 @@ prop = property_for((0.0, 1.0), 0.3)
 img, f = image(over, cam, prop)
 covered = np.argwhere(img[..., 3] > 0.02)
 worst = brute_force_error(over, prop, cam, img, covered[::7])
-check(np.isfinite(img).all() and worst < 1e-3, "overlapping: finite, each tetrahedron integrated (brute force %.1e)" % worst)
+check(np.isfinite(img).all() and worst < 1e-5, "overlapping: finite, each tetrahedron integrated (brute force %.1e)" % worst)
 
 # NaN and infinite coordinates: those tetrahedra are dropped and counted,
 # the bounds stay finite, the image is that of the rest.
@@ -162,7 +166,7 @@ moved.SetPosition(*(np.array(cam.GetPosition()) + 1e6))
 moved.SetFocalPoint(*(np.array(cam.GetFocalPoint()) + 1e6))
 img, _ = image(far, moved)
 d = float(np.abs(img - ref).max())
-check(d <= 1.0 / 255, "1e6 offset: the same image within 1/255 (%.1e)" % d)
+check(d <= 1e-5, "1e6 offset: the same image within 1e-5 (%.1e)" % d)
 
 # A camera inside the mesh.
 inside = vtk.vtkCamera()

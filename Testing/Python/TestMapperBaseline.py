@@ -9,8 +9,8 @@ import numpy as np
 import vtk
 
 import tetflow
-from tetflow_testing import (check, check_baseline, dataset, diagonal, property_for, raycast_mapper, render_volume, tetflow_image,
-                             tetrahedralize, view_camera)
+from tetflow_testing import (BruteForceReference, check, check_against_ray_caster, check_baseline, dataset, diagonal,
+                             property_for, raycast_mapper, render_volume, tetflow_image, tetrahedralize, view_camera)
 
 W = H = 400
 
@@ -71,6 +71,10 @@ rgba, _ = tetflow_image(tets, prop, cam, W, H)
 alone = render_volume(mapper, prop, cam, W, H)
 d = np.abs(alone.astype(int) - np.rint(rgba[..., :3] * 255).astype(int)).max()
 check(d <= 1, "the mapper draws the image filter's image (max difference %d/255)" % d)
+# And that image, everywhere, against the ray caster with the brute force
+# deciding where they disagree (the accuracy contract; the view shifted half
+# a pixel, as the ray caster casts).
+check_against_ray_caster("spx", tets, prop, cam, W, H, BruteForceReference(tets, prop), np.random.default_rng(15))
 
 check_baseline(ours, "MapperSPXSphere.png")
 

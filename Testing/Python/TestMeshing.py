@@ -55,8 +55,11 @@ check(mesh.GetNumberOfCells() > 400 and (v > 0).all(), "TetGen: %d positively or
 check(abs(v.sum() / (4 * math.pi / 3) - 1) < 0.02 and abs(v.sum() - enclosed) < 1e-7 * enclosed,
       "TetGen: volume %.6f = the surface's %.6f, within 2%% of the sphere's" % (v.sum(), enclosed))
 elev = mesh.GetPointData().GetArray("Elevation")
-check(elev is not None and np.abs(ns.vtk_to_numpy(elev) - (P[:, 2] + 1) / 2).max() < 0.02,
-      "TetGen: the input's point data interpolated onto the new points")
+# (Barycentric over the constrained tetrahedralization of the input's own
+# points: a field linear in space, as the elevation is, exactly, to float.)
+elev_error = np.abs(ns.vtk_to_numpy(elev) - (P[:, 2] + 1) / 2).max() if elev is not None else np.inf
+check(elev_error < 1e-6, "TetGen: the input's point data interpolated onto the new points, a linear field exactly "
+      "(%.1e)" % elev_error)
 check(v.max() <= 0.01 + 1e-12, "TetGen: maximum volume respected (%.4f)" % v.max())
 # Two nested spheres: a hole and a region.
 inner = vtk.vtkSphereSource()

@@ -137,10 +137,9 @@ for assoc, name in ((1, "c"), (0, "v")):
     c2.DeepCopy(cam)
     c2.SetClippingRange(0.1, cam.GetDistance() + 2 * diagonal(t))
     img, f = tetflow_image(t, p, c2, 96, 96, reset_clipping=False)
-    if assoc == 1:
-        continue  # the brute-force reference interpolates point scalars only
-    brute = BruteForceReference(t, p)
+    check(img[..., 3].max() > 0.05, "the %s field renders" % name)
+    brute = BruteForceReference(t, p)  # (cell scalars: constant over each cell)
     ray = pixel_rays(c2, 96, 96)
     worst = max(float(np.abs(brute.pixel(*ray(i, j)) - img[j, i]).max()) for j in range(4, 96, 9) for i in range(4, 96, 9))
-    check(worst <= 1e-4, "vector magnitude field: brute force agrees within 1e-4 (%.2e)" % worst)
-    check(img[..., 3].max() > 0.05, "the %s field renders" % name)
+    check(worst <= 1e-4, "%s field: brute force agrees within 1e-4 (%.2e)"
+          % ("cell" if assoc == 1 else "vector magnitude", worst))

@@ -4,7 +4,7 @@ pvbatch with the plugin TetFlow, serially and as `mpirun -np 2 pvbatch`
 real data (SPX through the plugin's .off reader, Oxygen Post through
 ParaView's own legacy reader), with ParaView's colour and opacity maps; its
 image equals the VTK build's (vtkCompositionNetworkImageFilter with the
-same transfer functions and camera) within 1/255.  The other proxies
+same transfer functions and camera) within 2e-6.  The other proxies
 (TetGen, CGAL, partition, TetGen reader) run in pvbatch too
 (ParaViewProxies.py)."""
 
@@ -90,5 +90,7 @@ with tempfile.TemporaryDirectory() as tmp:
         ours = vtk_image(path, view)
         d = float(np.abs(theirs - ours).max())
         check(ours[..., 3].max() > 0.2, "%s: the VTK build's image is not empty" % label)
-        check(d <= 1.0 / 255, "%s, %d rank(s), topology %d: ParaView's image = the VTK build's within 1/255 (%.2e)"
+        # (Seen: 2.4e-7 with one rank, 2.8e-7 with two, whose boards composite
+        # in another order of float additions.)
+        check(d <= 2e-6, "%s, %d rank(s), topology %d: ParaView's image = the VTK build's within 2e-6 (%.2e)"
               % (label, ranks, topology, d))

@@ -29,7 +29,13 @@ for method, label in ((0, "kd-tree"), (1, "slabs")):
         boxes = np.array([ns.vtk_to_numpy(out.GetBlock(r).GetFieldData().GetArray("RegionBox")) for r in range(R)])
         inside = (boxes[:, 0::2] >= b[0::2] - 1e-12).all() and (boxes[:, 1::2] <= b[1::2] + 1e-12).all()
         total = np.prod(boxes[:, 1::2] - boxes[:, 0::2], axis=1).sum()
-        check(inside and abs(total - volume) <= 1e-9 * volume, "%s R=%d: the boxes tile the bounds" % (label, R))
+        # Inside the bounds, no two overlapping and their volumes adding up
+        # to the bounds': a tiling.
+        meet = np.prod(np.clip(np.minimum(boxes[:, None, 1::2], boxes[None, :, 1::2]) -
+                               np.maximum(boxes[:, None, 0::2], boxes[None, :, 0::2]), 0, None), axis=2)
+        overlapping = float(meet.sum() - np.trace(meet))
+        check(inside and abs(total - volume) <= 1e-9 * volume and overlapping <= 1e-9 * volume,
+              "%s R=%d: the boxes tile the bounds (overlap %.1e of the volume)" % (label, R, overlapping / volume))
         seen = np.zeros(n, dtype=int)
         exact = True
         for r in range(R):

@@ -23,6 +23,11 @@ from vtkmodules.vtkCommonCore import vtkCommand, vtkLogger, vtkOutputWindow, vtk
 from vtkmodules.vtkCommonDataModel import VTK_TETRA
 from vtkmodules.util.vtkConstants import VTK_STRING
 
+if not __debug__:
+    # The checks below are assert statements: under -O (or PYTHONOPTIMIZE)
+    # they would vanish and the test pass having checked nothing.
+    sys.exit("TestReaders.py: run without -O / PYTHONOPTIMIZE (its checks are assert statements)")
+
 DATA = os.environ.get("TETFLOW_DATA") or os.path.join(
     os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "shared", "data")
 
@@ -130,8 +135,7 @@ def test_spx():
     assert r.cells()[0] == (2849, 2848, 2891, 2882), r.cells()[0]
     assert o.GetPoint(0) == (6.08829, 1.79584, -7.23956), o.GetPoint(0)
     assert r.reader.GetNumberOfScalars() == 1
-    # Generous bound for a loaded CI machine; it takes a few milliseconds.
-    assert elapsed < 1.0, "reading spx.off took %.3f s" % elapsed
+    # (Its time is printed, not asserted: speed is the benchmarks' to report.)
     print("spx.off: %d points, %d tets, scalar range [%g, %g], %.1f ms"
           % (o.GetNumberOfPoints(), o.GetNumberOfCells(), lo, hi, 1000 * elapsed))
 

@@ -37,7 +37,7 @@ for persp in (False, True):
     check(fa.GetSortName() == "vtkCircumsphereVisibilitySort",
           "Delaunay mesh: automatic sort is the circumsphere sort (%s)" % fa.GetSortReason())
     d = np.abs(sphere - topo).max()
-    check(d <= 1.0 / 255, "Delaunay mesh (%s): circumsphere image = topological image within 1/255 (%.2e)"
+    check(d <= 1e-6, "Delaunay mesh (%s): circumsphere image = topological image within 1e-6 (%.2e)"
           % ("perspective" if persp else "parallel", d))
     check(ft.GetNumberOfCycleBreaks() == 0, "Delaunay mesh: no cycles")
 

@@ -227,7 +227,13 @@ class BruteForceReference:
     def __init__(self, tets, prop):
         self.P = ns.vtk_to_numpy(tets.GetPoints().GetData()).astype(float)
         self.C = ns.vtk_to_numpy(tets.GetCells().GetConnectivityArray()).reshape(-1, 4).astype(np.int64)
-        self.S = ns.vtk_to_numpy(tets.GetPointData().GetScalars()).astype(float)
+        # Each tetrahedron's four vertex scalars: the point scalars, or its
+        # cell scalar four times (constant over the cell).
+        point_scalars = tets.GetPointData().GetScalars()
+        if point_scalars is not None:
+            self.SV = ns.vtk_to_numpy(point_scalars).astype(float)[self.C]
+        else:
+            self.SV = np.repeat(ns.vtk_to_numpy(tets.GetCellData().GetScalars()).astype(float)[:, None], 4, axis=1)
         V0 = self.P[self.C[:, 0]]
         T = np.stack([self.P[self.C[:, k]] - V0 for k in (1, 2, 3)], axis=2)
         self.V0 = V0
@@ -307,11 +313,10 @@ class BruteForceReference:
         if len(hit) == 0:
             return np.zeros(4)
         hit = hit[np.argsort(lo[hit])]
-        cells = self.C[cand[hit]]
         u = (np.arange(steps) + 0.5) / steps
         t = lo[hit, None] + u[None, :] * (hi[hit] - lo[hit])[:, None]       # chords x steps
         w = w0[hit, None, :] + t[..., None] * w1[hit, None, :]
-        s = np.einsum("csk,ck->cs", w, self.S[cells])
+        s = np.einsum("csk,ck->cs", w, self.SV[cand[hit]])
         dt = ((hi[hit] - lo[hit]) * np.linalg.norm(direction) / steps)[:, None]
         tau = np.interp(s, self.ox, self.oy) / self.unit
         rgb = np.stack([np.interp(s, self.cx, self.crgb[:, c]) for c in range(3)], axis=-1)
@@ -416,7 +421,8 @@ def pixel_rays(camera, width, height):
 def check_baseline(rgb, name):
     """VTK-style baseline check of a uint8 H x W x 3 image against
     $TETFLOW_BASELINE/name (the candidate is written to the working
-    directory either way): within 1/255 on 99.9 % of the pixels."""
+    directory either way): within 1/255 on 99.9 % of the pixels and 2/255 on
+    all."""
     h, w, _ = rgb.shape
     candidate = os.path.join(os.getcwd(), name)
     image = vtk.vtkImageData()
@@ -434,4 +440,5 @@ def check_baseline(rgb, name):
     reader.Update()
     base = ns.vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars()).reshape(h, w, -1)[..., :3]
     d = np.abs(base.astype(int) - rgb.astype(int)).max(axis=2)
-    check(float((d > 1).mean()) <= 0.001, "%s: within 1/255 on 99.9%% of pixels (max %d)" % (name, d.max()))
+    check(float((d > 1).mean()) <= 0.001 and d.max() <= 2,
+          "%s: within 1/255 on 99.9%% of pixels, 2/255 on all (max %d)" % (name, d.max()))
