@@ -40,7 +40,7 @@ namespace detail
 // The sort of n keys given as unsigned integers of their order, keyOf(i).
 template <typename KeyOf>
 void RadixSortOrdered(size_t n, const KeyOf& keyOf, std::vector<int32_t>& order, RadixSortScratch& scratch,
-  bool coarse, uint32_t* sortedBits, const float* carried, float* sortedCarried)
+  bool coarse, uint32_t* sortedBits)
 {
   constexpr int buckets = 2048, maxChunks = 8;
   // (Small inputs in one chunk: the counts' set-up would outweigh them.)
@@ -175,13 +175,8 @@ void RadixSortOrdered(size_t n, const KeyOf& keyOf, std::vector<int32_t>& order,
             {
               const uint64_t v = in[i];
               const uint32_t u = static_cast<uint32_t>(v >> 32), slot = at[digit(u, p)]++;
-              const uint32_t index = static_cast<uint32_t>(v);
-              o[slot] = static_cast<int32_t>(index);
+              o[slot] = static_cast<int32_t>(static_cast<uint32_t>(v));
               sortedBits[slot] = u;
-              if (sortedCarried)
-              {
-                sortedCarried[slot] = carried[index];
-              }
             }
           }
           else
@@ -213,15 +208,13 @@ inline uint32_t OrderedBits(float f)
  *  coarse, by the keys' top 22 bits only (two passes; keys within about
  *  1e-4 of each other keep their index order).  If sortedBits is given
  *  (n entries), it receives OrderedBits(keys[order[k]]) at k (equal
- *  exactly where the floats' bits are), and sortedCarried, if given,
- *  carried[order[k]] (read in the last pass, whose iterations overlap the
- *  scattered reads). */
+ *  exactly where the floats' bits are). */
 inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>& order, RadixSortScratch& scratch,
-  bool coarse = false, uint32_t* sortedBits = nullptr, const float* carried = nullptr, float* sortedCarried = nullptr)
+  bool coarse = false, uint32_t* sortedBits = nullptr)
 {
   const float* const key = keys.data();
   detail::RadixSortOrdered(keys.size(), [key](size_t i) { return OrderedBits(key[i]); }, order, scratch, coarse,
-    sortedBits, carried, sortedCarried);
+    sortedBits);
 }
 
 }

@@ -90,16 +90,15 @@ void vtkCircumsphereVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& me
   ComputeKeys(mesh, view, this->Keys, &this->Residuals);
   const vtkIdType n = mesh.NumberOfTets;
   this->SortedBits.resize(n);
-  this->SortedResiduals.resize(n);
-  tetflow::RadixSortByKey(this->Keys, frontToBack, *this->RadixScratch, false, this->SortedBits.data(),
-    this->Residuals.data(), this->SortedResiduals.data());
+  tetflow::RadixSortByKey(this->Keys, frontToBack, *this->RadixScratch, false, this->SortedBits.data());
   const uint32_t* bits = this->SortedBits.data();
-  float* residual = this->SortedResiduals.data();
+  const float* residual = this->Residuals.data();
   int32_t* order = frontToBack.data();
   // (NaN keys, last, have no order to refine: above +inf's bits.)
   constexpr uint32_t infinityBits = 0xFF800000u;
   const vtkIdType chunk = 65536;
   vtkSMPTools::For(0, (n + chunk - 1) / chunk, [&](vtkIdType cb, vtkIdType ce) {
+    std::vector<std::pair<float, int32_t>> run;
     for (vtkIdType c = cb; c < ce; ++c)
     {
       // The runs that start in this chunk (one that starts before it is
@@ -117,39 +116,37 @@ void vtkCircumsphereVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& me
         {
           ++j;
         }
-        if (j - i > 32 && bits[i] <= infinityBits && !std::is_sorted(residual + i, residual + j))
+        if (j - i > 1 && bits[i] <= infinityBits)
         {
-          // A long run (keys that tie in double, e.g. a flat mesh seen
-          // edge-on in parallel projection): a stable sort.
-          std::vector<std::pair<float, int32_t>> run;
+          run.clear();
           for (vtkIdType k = i; k < j; ++k)
           {
-            run.emplace_back(residual[k], order[k]);
+            run.emplace_back(residual[order[k]], order[k]);
           }
-          std::stable_sort(run.begin(), run.end(),
-            [](const std::pair<float, int32_t>& a, const std::pair<float, int32_t>& b) { return a.first < b.first; });
-          for (vtkIdType k = i; k < j; ++k)
+          if (run.size() > 32)
           {
-            residual[k] = run[k - i].first;
-            order[k] = run[k - i].second;
+            // A long run (keys that tie in double too, e.g. a flat mesh
+            // seen edge-on in parallel projection).
+            std::stable_sort(run.begin(), run.end(),
+              [](const std::pair<float, int32_t>& x, const std::pair<float, int32_t>& y) { return x.first < y.first; });
           }
-        }
-        else if (j - i > 1 && bits[i] <= infinityBits && !std::is_sorted(residual + i, residual + j))
-        {
-          // (Insertion: runs are short, mostly the few cells of one
-          // cospherical group, and it is stable.)
-          for (vtkIdType a = i + 1; a < j; ++a)
+          else
           {
-            const float r = residual[a];
-            const int32_t cell = order[a];
-            vtkIdType b = a;
-            for (; b > i && r < residual[b - 1]; --b)
+            // (Insertion: most runs are a few cells, stable, no allocation.)
+            for (size_t x = 1; x < run.size(); ++x)
             {
-              residual[b] = residual[b - 1];
-              order[b] = order[b - 1];
+              const std::pair<float, int32_t> r = run[x];
+              size_t y = x;
+              for (; y > 0 && r.first < run[y - 1].first; --y)
+              {
+                run[y] = run[y - 1];
+              }
+              run[y] = r;
             }
-            residual[b] = r;
-            order[b] = cell;
+          }
+          for (vtkIdType k = i; k < j; ++k)
+          {
+            order[k] = run[k - i].second;
           }
         }
         i = j;
@@ -161,7 +158,7 @@ void vtkCircumsphereVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& me
 
 size_t vtkCircumsphereVisibilitySort::MemoryBytes() const
 {
-  size_t bytes = this->Superclass::MemoryBytes() + tetflow::VectorBytes(this->Keys, this->Residuals, this->SortedBits, this->SortedResiduals);
+  size_t bytes = this->Superclass::MemoryBytes() + tetflow::VectorBytes(this->Keys, this->Residuals, this->SortedBits);
   return bytes;
 }
 

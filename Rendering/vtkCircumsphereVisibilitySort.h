@@ -48,9 +48,9 @@ protected:
   ~vtkCircumsphereVisibilitySort() override = default;
 
 private:
-  // Per cell its key and the key's rounding residual; the same in the
-  // order found (the keys as RadixSortByKey's ordered bits).
-  std::vector<float> Keys, Residuals, SortedResiduals;
+  // Per cell its key and the key's rounding residual; the keys in the
+  // order found (as RadixSortByKey's ordered bits).
+  std::vector<float> Keys, Residuals;
   std::vector<uint32_t> SortedBits;
   vtkCircumsphereVisibilitySort(const vtkCircumsphereVisibilitySort&) = delete;
   void operator=(const vtkCircumsphereVisibilitySort&) = delete;

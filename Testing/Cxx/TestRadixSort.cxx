@@ -105,24 +105,19 @@ int main()
               coarse ? "coarse" : "full");
             ++failures;
           }
-          // With the keys' bits and a carried value in the order found.
+          // With the keys' bits in the order found.
           std::vector<uint32_t> bits(n);
-          std::vector<float> carried(n), sorted(n);
-          for (size_t i = 0; i < n; ++i)
-          {
-            carried[i] = static_cast<float>(i) * 0.5f;
-          }
           std::vector<int32_t> withBits;
-          tetflow::RadixSortByKey(keys, withBits, scratch, coarse, bits.data(), carried.data(), sorted.data());
+          tetflow::RadixSortByKey(keys, withBits, scratch, coarse, bits.data());
           bool same = withBits == order;
           for (size_t k = 0; same && k < n; ++k)
           {
-            same = bits[k] == tetflow::OrderedBits(keys[order[k]]) && sorted[k] == carried[order[k]];
+            same = bits[k] == OrderedBits(keys[order[k]]);
           }
           ++cases;
           if (!same)
           {
-            std::printf("FAIL: n = %zu, keys of kind %d, %s: the sorted bits or carried values wrong\n", n, kind,
+            std::printf("FAIL: n = %zu, keys of kind %d, %s: the sorted bits wrong\n", n, kind,
               coarse ? "coarse" : "full");
             ++failures;
           }
