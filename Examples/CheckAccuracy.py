@@ -61,13 +61,16 @@ for case in range(args.cases):
         if error > 1e-4 and brute.overlap(*ray(i, j), i=i, j=j) > 1e-6:
             # The mesh overlaps itself along this ray (folded cells): the
             # order of whole cells is undefined there, the brute force's
-            # (by entry) one convention; counted, not held against TetFlow.
+            # (by entry) one convention; counted, not held against TetFlow
+            # (left out of the adjudicated image's errors too).
             folded += 1
+            adjudicated[j, i] = ours[j, i]
             continue
         worst = max(worst, error)
     rmse, p999 = errors(ours, adjudicated)
-    # (p99.9 against the adjudicated image is at most 2/255 by construction:
-    # reported, not a criterion.)
+    # (p99.9 against the adjudicated image is at most 2/255 by construction,
+    # every pixel further off being the brute force's, within 1e-4 of
+    # TetFlow's, or a folded one left out: reported, not a criterion.)
     ok = rmse <= 0.002 and worst <= 1e-4
     failures += not ok
     print("%-8s az %7.1f el %6.1f zoom %.2f %s nodes %d: vs ray caster RMSE %.5f p99.9 %.5f; "

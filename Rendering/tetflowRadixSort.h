@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 namespace tetflow
@@ -196,12 +197,13 @@ void RadixSortOrdered(size_t n, const KeyOf& keyOf, std::vector<int32_t>& order,
 }
 }
 
-/** Floats to unsigned integers of the same order (NaN above +inf). */
+/** Floats to unsigned integers of the same order; every NaN (whatever its
+ *  sign bit: x86's inf - inf has it set) above +inf. */
 inline uint32_t OrderedBits(float f)
 {
   uint32_t u;
   std::memcpy(&u, &f, 4);
-  return u ^ (static_cast<uint32_t>(static_cast<int32_t>(u) >> 31) | 0x80000000u);
+  return f != f ? 0xFFFFFFFFu : u ^ (static_cast<uint32_t>(static_cast<int32_t>(u) >> 31) | 0x80000000u);
 }
 
 /** order <- indices 0..n-1 sorted by ascending keys[i] (NaN last).  With
@@ -215,6 +217,70 @@ inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>&
   const float* const key = keys.data();
   detail::RadixSortOrdered(keys.size(), [key](size_t i) { return OrderedBits(key[i]); }, order, scratch, coarse,
     sortedBits);
+}
+
+/** After a sort that returned sortedBits: each run of equal bits (up to
+ *  `last` inclusive; runs beyond it keep their order) sorted again by
+ *  secondary[order[k]], stably.  The runs that start in each chunk of
+ *  65536 entries, in parallel; insertion for runs of up to 32 (most), a
+ *  stable sort beyond. */
+inline void SortTies(const uint32_t* sortedBits, std::vector<int32_t>& order, const float* secondary, uint32_t last)
+{
+  const vtkIdType n = static_cast<vtkIdType>(order.size());
+  const vtkIdType chunk = 65536;
+  int32_t* const slots = order.data();
+  vtkSMPTools::For(0, (n + chunk - 1) / chunk, [&](vtkIdType cb, vtkIdType ce) {
+    std::vector<std::pair<float, int32_t>> run;
+    for (vtkIdType c = cb; c < ce; ++c)
+    {
+      // (A run that starts before this chunk is its own chunk's.)
+      vtkIdType i = c * chunk;
+      const vtkIdType end = std::min(n, (c + 1) * chunk);
+      while (i > 0 && i < end && sortedBits[i] == sortedBits[i - 1])
+      {
+        ++i;
+      }
+      while (i < end)
+      {
+        vtkIdType j = i + 1;
+        while (j < n && sortedBits[j] == sortedBits[i])
+        {
+          ++j;
+        }
+        if (j - i > 1 && sortedBits[i] <= last)
+        {
+          run.clear();
+          for (vtkIdType k = i; k < j; ++k)
+          {
+            run.emplace_back(secondary[slots[k]], slots[k]);
+          }
+          if (run.size() > 32)
+          {
+            std::stable_sort(run.begin(), run.end(),
+              [](const std::pair<float, int32_t>& x, const std::pair<float, int32_t>& y) { return x.first < y.first; });
+          }
+          else
+          {
+            for (size_t x = 1; x < run.size(); ++x)
+            {
+              const std::pair<float, int32_t> r = run[x];
+              size_t y = x;
+              for (; y > 0 && r.first < run[y - 1].first; --y)
+              {
+                run[y] = run[y - 1];
+              }
+              run[y] = r;
+            }
+          }
+          for (vtkIdType k = i; k < j; ++k)
+          {
+            slots[k] = run[k - i].second;
+          }
+        }
+        i = j;
+      }
+    }
+  });
 }
 
 }

@@ -82,7 +82,8 @@ void vtkCircumsphereVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& me
   // monotonic (a < b in double gives float(a) <= float(b)), so the order
   // is the double keys' order except within runs of equal float keys: those
   // are sorted again by their rounding residuals, d - float(d), which order
-  // them as their double keys d do (to 2^-24 of a float ulp).  Neighbours
+  // them as their double keys d do to 2^-24 of a float ulp (48 bits in all:
+  // keys closer than that keep their index order).  Neighbours
   // of nearly equal power, as near-cospherical points give, share a float
   // key often enough to misorder pixels by 1e-4 otherwise.  (Cells of one
   // sphere, each computed from its own points, then differ by the spheres'
@@ -91,68 +92,8 @@ void vtkCircumsphereVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& me
   const vtkIdType n = mesh.NumberOfTets;
   this->SortedBits.resize(n);
   tetflow::RadixSortByKey(this->Keys, frontToBack, *this->RadixScratch, false, this->SortedBits.data());
-  const uint32_t* bits = this->SortedBits.data();
-  const float* residual = this->Residuals.data();
-  int32_t* order = frontToBack.data();
   // (NaN keys, last, have no order to refine: above +inf's bits.)
-  constexpr uint32_t infinityBits = 0xFF800000u;
-  const vtkIdType chunk = 65536;
-  vtkSMPTools::For(0, (n + chunk - 1) / chunk, [&](vtkIdType cb, vtkIdType ce) {
-    std::vector<std::pair<float, int32_t>> run;
-    for (vtkIdType c = cb; c < ce; ++c)
-    {
-      // The runs that start in this chunk (one that starts before it is
-      // its chunk's), each to its end.
-      vtkIdType i = c * chunk;
-      const vtkIdType end = std::min(n, (c + 1) * chunk);
-      while (i > 0 && i < end && bits[i] == bits[i - 1])
-      {
-        ++i;
-      }
-      while (i < end)
-      {
-        vtkIdType j = i + 1;
-        while (j < n && bits[j] == bits[i])
-        {
-          ++j;
-        }
-        if (j - i > 1 && bits[i] <= infinityBits)
-        {
-          run.clear();
-          for (vtkIdType k = i; k < j; ++k)
-          {
-            run.emplace_back(residual[order[k]], order[k]);
-          }
-          if (run.size() > 32)
-          {
-            // A long run (keys that tie in double too, e.g. a flat mesh
-            // seen edge-on in parallel projection).
-            std::stable_sort(run.begin(), run.end(),
-              [](const std::pair<float, int32_t>& x, const std::pair<float, int32_t>& y) { return x.first < y.first; });
-          }
-          else
-          {
-            // (Insertion: most runs are a few cells, stable, no allocation.)
-            for (size_t x = 1; x < run.size(); ++x)
-            {
-              const std::pair<float, int32_t> r = run[x];
-              size_t y = x;
-              for (; y > 0 && r.first < run[y - 1].first; --y)
-              {
-                run[y] = run[y - 1];
-              }
-              run[y] = r;
-            }
-          }
-          for (vtkIdType k = i; k < j; ++k)
-          {
-            order[k] = run[k - i].second;
-          }
-        }
-        i = j;
-      }
-    }
-  });
+  tetflow::SortTies(this->SortedBits.data(), frontToBack, this->Residuals.data(), tetflow::OrderedBits(INFINITY));
   this->NumberOfCycleBreaks = 0;
 }
 

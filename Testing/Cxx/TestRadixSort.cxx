@@ -1,13 +1,14 @@
 // tetflow::RadixSortByKey, which orders the circumscribing-sphere and
 // centroid sorts' tetrahedra (and the topological sort's ties), against
 // std::stable_sort of the same keys: the permutation must be the stable
-// order exactly (equal keys in index order), NaN last, -0 before +0 as
+// order exactly (equal keys in index order), NaN last (either sign), -0 before +0 as
 // their bits say, and in coarse mode the stable order of the keys' top 22
 // bits.  Sizes on both sides of the one-chunk limit (65536), keys spread
 // over the whole float range, few distinct values (long runs of ties),
 // a narrow range (the bulk of a view's power distances: only low bits
 // differ), and special values; every case in both modes, twice over with
-// one scratch (the buffers are reused).
+// one scratch (the buffers are reused).  And SortTies, the refinement of
+// the runs of equal keys by a second key.
 #include "tetflowRadixSort.h"
 
 #include <algorithm>
@@ -21,11 +22,13 @@
 
 namespace
 {
+// The order the sort must give: by value, -0 before +0, every NaN (either
+// sign) last; ties by index.
 uint32_t OrderedBits(float f)
 {
   uint32_t u;
   std::memcpy(&u, &f, 4);
-  return (u & 0x80000000u) ? ~u : (u | 0x80000000u);
+  return f != f ? 0xFFFFFFFFu : (u & 0x80000000u) ? ~u : (u | 0x80000000u);
 }
 
 std::vector<int32_t> Reference(const std::vector<float>& keys, bool coarse)
@@ -73,6 +76,7 @@ std::vector<float> Keys(size_t n, int kind, std::mt19937& random)
           : r == 3 ? -0.0f
           : r == 4 ? 0.0f
           : r == 5 ? std::numeric_limits<float>::denorm_min()
+          : r == 6 ? -std::numeric_limits<float>::quiet_NaN()  // (sign bit set, as x86's inf - inf)
                    : unit(random) - 0.5f;
       }
     }
@@ -122,6 +126,45 @@ int main()
             ++failures;
           }
         }
+      }
+    }
+  }
+  // SortTies after a sort with the bits (the circumscribing-sphere sort's
+  // refinement): the order must be the stable one by (key, secondary), for
+  // keys with short runs of ties, long ones (over 32) and runs across the
+  // chunks of 65536, NaN's run left as it is.
+  for (size_t n : { size_t(3), size_t(70000), size_t(200003) })
+  {
+    for (int spread : { 2, 40, 3000 })
+    {
+      std::vector<float> keys(n), secondary(n);
+      for (size_t i = 0; i < n; ++i)
+      {
+        // About `spread` keys a value; the secondary in few values too, so
+        // that it ties as well.
+        keys[i] = static_cast<float>(random() % (n / spread + 1));
+        secondary[i] = static_cast<float>(random() % 5) * 0.25f;
+        if (random() % 97 == 0)
+        {
+          keys[i] = std::numeric_limits<float>::quiet_NaN();
+        }
+      }
+      std::vector<int32_t> order;
+      std::vector<uint32_t> bits(n);
+      tetflow::RadixSortByKey(keys, order, scratch, false, bits.data());
+      tetflow::SortTies(bits.data(), order, secondary.data(), OrderedBits(std::numeric_limits<float>::infinity()));
+      std::vector<int32_t> reference(n);
+      std::iota(reference.begin(), reference.end(), 0);
+      std::stable_sort(reference.begin(), reference.end(), [&](int32_t a, int32_t b) {
+        const uint32_t ka = OrderedBits(keys[a]), kb = OrderedBits(keys[b]);
+        const bool nan = ka == 0xFFFFFFFFu;  // (NaN's run: by index)
+        return ka != kb ? ka < kb : (!nan && secondary[a] < secondary[b]);
+      });
+      ++cases;
+      if (order != reference)
+      {
+        std::printf("FAIL: n = %zu, ties of ~%d: not the stable order by key and secondary\n", n, spread);
+        ++failures;
       }
     }
   }

@@ -88,6 +88,7 @@ for az, el in ((30, 20), (-110, -35), (200, 60)):
     cells = sort.GetNextCells()
     order = [cells.GetValue(k) for k in range(cells.GetNumberOfTuples())]
     wrong, faces = order_violations(bft, camera.GetPosition(), order)
-    check(len(order) == bft.GetNumberOfCells() and wrong == 0 and sort.GetNumberOfCycleBreaks() == 0,
+    check(len(order) == bft.GetNumberOfCells() and len(set(order)) == len(order) and faces > bft.GetNumberOfCells()
+          and wrong == 0 and sort.GetNumberOfCycleBreaks() == 0,
           "Blunt Fin, view (%d, %d): the topological order has all %d interior faces' cells the right way round "
           "(%d wrong, %d cycle breaks)" % (az, el, faces, wrong, sort.GetNumberOfCycleBreaks()))
