@@ -36,14 +36,26 @@ struct RadixSortScratch
   std::vector<uint32_t> Count;          // [pass][chunk][bucket]
 };
 
-namespace detail
+/** Floats to unsigned integers of the same order; every NaN (whatever its
+ *  sign bit: x86's inf - inf has it set) above +inf. */
+inline uint32_t OrderedBits(float f)
 {
-// The sort of n keys given as unsigned integers of their order, keyOf(i).
-template <typename KeyOf>
-void RadixSortOrdered(size_t n, const KeyOf& keyOf, std::vector<int32_t>& order, RadixSortScratch& scratch,
-  bool coarse, uint32_t* sortedBits)
+  uint32_t u;
+  std::memcpy(&u, &f, 4);
+  return f != f ? 0xFFFFFFFFu : u ^ (static_cast<uint32_t>(static_cast<int32_t>(u) >> 31) | 0x80000000u);
+}
+
+/** order <- indices 0..n-1 sorted by ascending keys[i] (NaN last).  With
+ *  coarse, by the keys' top 22 bits only (two passes; keys within about
+ *  1e-4 of each other keep their index order).  If sortedBits is given
+ *  (n entries), it receives OrderedBits(keys[order[k]]) at k (equal
+ *  exactly where the floats' bits are). */
+inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>& order, RadixSortScratch& scratch,
+  bool coarse = false, uint32_t* sortedBits = nullptr)
 {
   constexpr int buckets = 2048, maxChunks = 8;
+  const size_t n = keys.size();
+  const float* const key = keys.data();
   // (Small inputs in one chunk: the counts' set-up would outweigh them.)
   const int chunkBits = n < 65536 ? 0 : 3, chunks = 1 << chunkBits;
   order.resize(n);
@@ -85,7 +97,7 @@ void RadixSortOrdered(size_t n, const KeyOf& keyOf, std::vector<int32_t>& order,
       const size_t end = std::min(n, static_cast<size_t>(c + 1) * chunk);
       for (size_t i = static_cast<size_t>(c) * chunk; i < end; ++i)
       {
-        const uint32_t u = keyOf(i);
+        const uint32_t u = OrderedBits(key[i]);
         uint32_t d = digit(u, 0);
         ++first[d];
         for (int p = 1; p < passes; ++p)
@@ -154,7 +166,7 @@ void RadixSortOrdered(size_t n, const KeyOf& keyOf, std::vector<int32_t>& order,
         {
           for (size_t i = begin; i < end; ++i)
           {
-            const uint32_t u = keyOf(i);
+            const uint32_t u = OrderedBits(key[i]);
             out[at[digit(u, 0)]++] = (static_cast<uint64_t>(u) << 32) | static_cast<uint32_t>(i);
           }
         }
@@ -195,29 +207,8 @@ void RadixSortOrdered(size_t n, const KeyOf& keyOf, std::vector<int32_t>& order,
     out = out == scratch.Pairs.data() ? scratch.Pairs2.data() : scratch.Pairs.data();
   }
 }
-}
 
-/** Floats to unsigned integers of the same order; every NaN (whatever its
- *  sign bit: x86's inf - inf has it set) above +inf. */
-inline uint32_t OrderedBits(float f)
-{
-  uint32_t u;
-  std::memcpy(&u, &f, 4);
-  return f != f ? 0xFFFFFFFFu : u ^ (static_cast<uint32_t>(static_cast<int32_t>(u) >> 31) | 0x80000000u);
-}
 
-/** order <- indices 0..n-1 sorted by ascending keys[i] (NaN last).  With
- *  coarse, by the keys' top 22 bits only (two passes; keys within about
- *  1e-4 of each other keep their index order).  If sortedBits is given
- *  (n entries), it receives OrderedBits(keys[order[k]]) at k (equal
- *  exactly where the floats' bits are). */
-inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>& order, RadixSortScratch& scratch,
-  bool coarse = false, uint32_t* sortedBits = nullptr)
-{
-  const float* const key = keys.data();
-  detail::RadixSortOrdered(keys.size(), [key](size_t i) { return OrderedBits(key[i]); }, order, scratch, coarse,
-    sortedBits);
-}
 
 /** After a sort that returned sortedBits: each run of equal bits (up to
  *  `last` inclusive; runs beyond it keep their order) sorted again by
