@@ -208,8 +208,6 @@ inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>&
   }
 }
 
-
-
 /** After a sort that returned sortedBits: each run of equal bits (up to
  *  `last` inclusive; runs beyond it keep their order) sorted again by
  *  secondary[order[k]], stably.  The runs that start in each chunk of

@@ -69,7 +69,7 @@ void vtkCircumsphereVisibilitySort::ComputeKeys(const tetflow::PreparedMesh& mes
       {
         // d - f is exact in double (f is d rounded); its rounding to float
         // keeps the order of keys that tie in float.
-        rest[t] = f == f && std::isfinite(f) ? static_cast<float>(d - static_cast<double>(f)) : 0.0f;
+        rest[t] = std::isfinite(f) ? static_cast<float>(d - static_cast<double>(f)) : 0.0f;
       }
     }
   });
@@ -83,10 +83,10 @@ void vtkCircumsphereVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& me
   // is the double keys' order except within runs of equal float keys: those
   // are sorted again by their rounding residuals, d - float(d), which order
   // them as their double keys d do to 2^-24 of a float ulp (48 bits in all:
-  // keys closer than that keep their index order).  Neighbours
-  // of nearly equal power, as near-cospherical points give, share a float
-  // key often enough to misorder pixels by 1e-4 otherwise.  (Cells of one
-  // sphere, each computed from its own points, then differ by the spheres'
+  // keys closer than that keep their index order).  Neighbours of nearly
+  // equal power, as near-cospherical points give, share a float key often
+  // enough to misorder pixels by 1e-4 otherwise.  (Cells of one sphere,
+  // each computed from its own points, then differ by the spheres'
   // rounding alone: an order as good as any for true ties.)
   ComputeKeys(mesh, view, this->Keys, &this->Residuals);
   const vtkIdType n = mesh.NumberOfTets;
