@@ -211,8 +211,10 @@ inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>&
 /** After a sort that returned sortedBits: each run of equal bits (up to
  *  `last` inclusive; runs beyond it keep their order) sorted again by
  *  secondary[order[k]], stably.  The runs that start in each chunk of
- *  65536 entries, in parallel; insertion for runs of up to 32 (most), a
- *  stable sort beyond. */
+ *  65536 entries, in parallel: first found (16 neighbours compared at a
+ *  time, which vectorizes: most have no tie), then sorted; pairs (most
+ *  runs) without a branch, insertion for runs of up to 32, a stable sort
+ *  beyond. */
 inline void SortTies(const uint32_t* sortedBits, std::vector<int32_t>& order, const float* secondary, uint32_t last)
 {
   const vtkIdType n = static_cast<vtkIdType>(order.size());
@@ -223,50 +225,80 @@ inline void SortTies(const uint32_t* sortedBits, std::vector<int32_t>& order, co
     for (vtkIdType c = cb; c < ce; ++c)
     {
       // (A run that starts before this chunk is its own chunk's.)
-      vtkIdType i = c * chunk;
+      vtkIdType k = c * chunk;
       const vtkIdType end = std::min(n, (c + 1) * chunk);
-      while (i > 0 && i < end && sortedBits[i] == sortedBits[i - 1])
+      while (k > 0 && k < end && sortedBits[k] == sortedBits[k - 1])
       {
-        ++i;
+        ++k;
       }
-      while (i < end)
+      while (k < end)
       {
-        vtkIdType j = i + 1;
-        while (j < n && sortedBits[j] == sortedBits[i])
+        for (; k + 16 < n && k < end; k += 16)
+        {
+          unsigned tie = 0;
+          for (int j = 0; j < 16; ++j)
+          {
+            tie |= sortedBits[k + j] == sortedBits[k + j + 1];
+          }
+          if (tie)
+          {
+            break;
+          }
+        }
+        for (; k < end && k + 1 < n && sortedBits[k] != sortedBits[k + 1]; ++k)
+        {
+        }
+        if (k >= end || k + 1 >= n)
+        {
+          break;
+        }
+        vtkIdType j = k + 2;
+        while (j < n && sortedBits[j] == sortedBits[k])
         {
           ++j;
         }
-        if (j - i > 1 && sortedBits[i] <= last)
+        const vtkIdType i = k;
+        k = j;
+        if (sortedBits[i] > last)
         {
-          run.clear();
-          for (vtkIdType k = i; k < j; ++k)
+          continue;
+        }
+        if (j - i == 2)
+        {
+          // (Most runs: a pair, swapped without a branch.)
+          const int32_t a = slots[i], b = slots[i + 1];
+          const bool swap = secondary[b] < secondary[a];
+          slots[i] = swap ? b : a;
+          slots[i + 1] = swap ? a : b;
+          continue;
+        }
+        run.clear();
+        for (vtkIdType x = i; x < j; ++x)
+        {
+          run.emplace_back(secondary[slots[x]], slots[x]);
+        }
+        if (run.size() > 32)
+        {
+          std::stable_sort(run.begin(), run.end(),
+            [](const std::pair<float, int32_t>& x, const std::pair<float, int32_t>& y) { return x.first < y.first; });
+        }
+        else
+        {
+          for (size_t x = 1; x < run.size(); ++x)
           {
-            run.emplace_back(secondary[slots[k]], slots[k]);
-          }
-          if (run.size() > 32)
-          {
-            std::stable_sort(run.begin(), run.end(),
-              [](const std::pair<float, int32_t>& x, const std::pair<float, int32_t>& y) { return x.first < y.first; });
-          }
-          else
-          {
-            for (size_t x = 1; x < run.size(); ++x)
+            const std::pair<float, int32_t> v = run[x];
+            size_t y = x;
+            for (; y > 0 && v.first < run[y - 1].first; --y)
             {
-              const std::pair<float, int32_t> r = run[x];
-              size_t y = x;
-              for (; y > 0 && r.first < run[y - 1].first; --y)
-              {
-                run[y] = run[y - 1];
-              }
-              run[y] = r;
+              run[y] = run[y - 1];
             }
-          }
-          for (vtkIdType k = i; k < j; ++k)
-          {
-            slots[k] = run[k - i].second;
+            run[y] = v;
           }
         }
-        i = j;
+        for (vtkIdType x = i; x < j; ++x)
+        {
+          slots[x] = run[x - i].second;
+        }
       }
     }
   });

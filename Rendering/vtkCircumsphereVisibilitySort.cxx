@@ -6,6 +6,7 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -28,12 +29,35 @@ inline double PowerDistance(const double* s, const tetflow::ViewPoint& view)
   const double dx = e[0] - s[0], dy = e[1] - s[1], dz = e[2] - s[2];
   return dx * dx + dy * dy + dz * dz - s[3];
 }
+
+// The median of up to 1024 keys sampled across the mesh: keys less it
+// have float's finest steps where most keys are.
+double KeyOffset(const tetflow::PreparedMesh& mesh, const tetflow::ViewPoint& view)
+{
+  const double* spheres = mesh.Circumspheres().data();
+  std::array<double, 1024> sample;
+  size_t m = 0;
+  const vtkIdType stride = std::max<vtkIdType>(1, (mesh.NumberOfTets + 1023) / 1024);
+  for (vtkIdType t = 0; t < mesh.NumberOfTets && m < sample.size(); t += stride)
+  {
+    const double d = PowerDistance(&spheres[4 * t], view);
+    if (std::isfinite(d))
+    {
+      sample[m++] = d;
+    }
+  }
+  if (m == 0)
+  {
+    return 0.0;
+  }
+  std::nth_element(sample.begin(), sample.begin() + m / 2, sample.begin() + m);
+  return sample[m / 2];
+}
 }
 
 void vtkCircumsphereVisibilitySort::ComputeKeys(const tetflow::PreparedMesh& mesh, const tetflow::ViewPoint& view,
   std::vector<float>& keys, std::vector<float>* residuals)
 {
-  const double* spheres = mesh.Circumspheres().data();
   keys.resize(mesh.NumberOfTets);
   float* rest = nullptr;
   if (residuals)
@@ -41,24 +65,8 @@ void vtkCircumsphereVisibilitySort::ComputeKeys(const tetflow::PreparedMesh& mes
     residuals->resize(mesh.NumberOfTets);
     rest = residuals->data();
   }
-  double offset = 0.0;
-  if (rest && mesh.NumberOfTets > 0)
-  {
-    std::vector<double> sample;
-    for (vtkIdType t = 0; t < mesh.NumberOfTets; t += 256)
-    {
-      const double d = PowerDistance(&spheres[4 * t], view);
-      if (std::isfinite(d))
-      {
-        sample.push_back(d);
-      }
-    }
-    if (!sample.empty())
-    {
-      std::nth_element(sample.begin(), sample.begin() + sample.size() / 2, sample.end());
-      offset = sample[sample.size() / 2];
-    }
-  }
+  const double* spheres = mesh.Circumspheres().data();
+  const double offset = rest ? KeyOffset(mesh, view) : 0.0;
   vtkSMPTools::For(0, mesh.NumberOfTets, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType t = begin; t < end; ++t)
     {

@@ -135,14 +135,15 @@ int main()
   // chunks of 65536, NaN's run left as it is.
   for (size_t n : { size_t(3), size_t(70000), size_t(200003) })
   {
-    for (int spread : { 2, 40, 3000 })
+    // (0.01: ties rare, most blocks of 16 neighbours without one.)
+    for (double spread : { 0.01, 2.0, 40.0, 3000.0 })
     {
       std::vector<float> keys(n), secondary(n);
       for (size_t i = 0; i < n; ++i)
       {
         // About `spread` keys a value; the secondary in few values too, so
         // that it ties as well.
-        keys[i] = static_cast<float>(random() % (n / spread + 1));
+        keys[i] = static_cast<float>(random() % (static_cast<long>(n / spread) + 1));
         secondary[i] = static_cast<float>(random() % 5) * 0.25f;
         if (random() % 97 == 0)
         {
@@ -163,7 +164,7 @@ int main()
       ++cases;
       if (order != reference)
       {
-        std::printf("FAIL: n = %zu, ties of ~%d: not the stable order by key and secondary\n", n, spread);
+        std::printf("FAIL: n = %zu, ties of ~%g: not the stable order by key and secondary\n", n, spread);
         ++failures;
       }
     }
