@@ -22,14 +22,25 @@ with tempfile.TemporaryDirectory() as tmp:
     out = os.path.join(tmp, "out.png")
     report = os.path.join(tmp, "report.json")
 
-    def bad(label, *args, produce=None):
+    def bad(label, *args, says=None):
+        """One error line, exit 2, not an internal error; says: words the
+        message must hold (its cause); and the directory as it was: no new
+        file (no output, no temporary file), none changed (the inputs)."""
+        def listing():
+            return {f: (os.stat(os.path.join(tmp, f)).st_size, os.stat(os.path.join(tmp, f)).st_mtime_ns)
+                    for f in os.listdir(tmp)}
+        before = listing()
         rc, so, se = tetflow(*args)
         lines = [l for l in se.splitlines() if l.strip()]
         ok = rc == 2 and len(lines) == 1 and lines[0].startswith("tetflow: error: ") and "Traceback" not in se
         check(ok, "%s -> exit 2 and one error line (got %d: %r)" % (label, rc, se.strip()[:200]))
-        check(not os.path.exists(out), "%s -> no output file" % label)
-        leftovers = [f for f in os.listdir(tmp) if f.startswith(".tetflow-")]
-        check(not leftovers, "%s -> no temporary files left" % label)
+        check("internal error" not in se, "%s -> not an internal error" % label)
+        if says:
+            check(says in se, "%s -> the message says '%s' (%r)" % (label, says, se.strip()[:200]))
+        after = listing()
+        check(not set(after) - set(before), "%s -> no output or temporary file (%s)"
+              % (label, sorted(set(after) - set(before))))
+        check(all(after.get(f) == v for f, v in before.items()), "%s -> no file changed" % label)
 
     def write(name, text, mode="w"):
         path = os.path.join(tmp, name)
@@ -61,6 +72,57 @@ with tempfile.TemporaryDirectory() as tmp:
     bad("PLOT3D without --q", "render", os.path.join(DATA, "plot3d", "bluntfinxyz.bin"), "-o", out)
     bad("no command")
     bad("a mesh without any array", "render", os.path.join(DATA, "vtkdata_small", "a_grid.vtk"), "-o", out)
+    spx = os.path.join(DATA, "spx", "spx.off")
+    # VTK's own messages reach the user (through the error observers, with
+    # VTK's output window silenced), without the class and address prefix.
+    with open(spx) as f:
+        write("short.off", f.read(50000))
+    bad("a truncated real mesh", "render", os.path.join(tmp, "short.off"), "-o", out,
+        says="more than the remaining")
+    bad("more boards than memory", "render", spx, "-o", out, "--size", "512x512", "--renderers", "4000",
+        says="needs about")
+    bad("not a VTK file (.vtk)", "render", write("png.vtk", b"\x89PNG\r\n\x1a\n" + bytes(100), "wb"), "-o", out,
+        says="could not be read")
+    bad("not an Exodus file", "render", write("png.ex2", b"\x89PNG\r\n\x1a\n" + bytes(100), "wb"), "-o", out,
+        says="not an Exodus II file")
+    bad("negative --unit-distance", "render", spx, "-o", out, "--unit-distance", "-1", says="--unit-distance")
+    bad("zero --unit-distance", "render", spx, "-o", out, "--unit-distance", "0", says="--unit-distance")
+    # Outputs checked before any work: none may be a directory, the input,
+    # or another output.
+    os.mkdir(os.path.join(tmp, "adir"))
+    bad("--report a directory", "render", spx, "-o", out, "--report", os.path.join(tmp, "adir"),
+        says="is a directory")
+    bad("-o a directory", "render", spx, "-o", os.path.join(tmp, "adir"), says="is a directory")
+    write("in.off", open(spx).read())
+    bad("-o the input", "render", os.path.join(tmp, "in.off"), "-o", os.path.join(tmp, "in.off"),
+        says="an input")
+    bad("--report the same file as -o", "render", spx, "-o", out, "--report", out, says="an output named before it")
+    bad("an output in a directory that cannot hold files", "render", spx, "-o", "/proc/tetflow.png",
+        "--size", "32x32", says="/proc/tetflow.png")
+    os.rmdir(os.path.join(tmp, "adir"))
+
+    # All or none: OutputFiles renames its outputs only when the whole block
+    # succeeds, and removes every temporary file otherwise.
+    from tetflow.io import OutputFiles, TetFlowError
+    first, second = os.path.join(tmp, "first.txt"), os.path.join(tmp, "second.txt")
+    try:
+        with OutputFiles() as outputs:
+            with open(outputs.temporary(first), "w") as f:
+                f.write("written")
+            outputs.temporary(second)
+            raise TetFlowError("the second output failed")
+    except TetFlowError:
+        pass
+    check(not os.path.exists(first) and not os.path.exists(second)
+          and not [f for f in os.listdir(tmp) if f.startswith(".tetflow-")],
+          "OutputFiles: a failure leaves neither output nor temporary file")
+    with OutputFiles() as outputs:
+        for path in (first, second):
+            with open(outputs.temporary(path), "w") as f:
+                f.write(path)
+    check(open(first).read() == first and open(second).read() == second, "OutputFiles: both written on success")
+    os.unlink(first)
+    os.unlink(second)
 
     # A mesh with a NaN scalar: the tetrahedra touching it are dropped (transparent).
     nan_mesh = write("nan.off", "5\n2\n0 0 0 1\n1 0 0 1\n0 1 0 1\n0 0 1 nan\n1 1 1 1\n0 1 2 3\n1 2 4 0\n")
@@ -128,6 +190,26 @@ with tempfile.TemporaryDirectory() as tmp:
     check(rc == 2 and se.startswith("tetflow: error:") and "multisamples" in se, "bench: bad --multisamples")
     rc, so, se = tetflow("bench", spx, "--rounds", "0")
     check(rc == 2 and se.startswith("tetflow: error:") and "rounds" in se, "bench: bad --rounds")
+    bad("bench with no mapper", "bench", spx, "--mappers", ",", "--frames", "1", says="--mappers")
+    rc, so, se = tetflow("bench", spx, "--mappers", "tetflow", "--frames", "1", "--size", "32x32",
+                         "--json", os.path.join(tmp, "no", "b.json"))
+    check(rc == 2 and "the directory does not exist" in se and "tetrahedra at" not in so,
+          "bench: a --json that cannot be written is refused before the benchmark runs")
+    bad("bench on a mesh with nothing to render", "bench",
+        write("flat.off", "4\n1\n0 0 0 1\n1 0 0 1\n0 1 0 1\n1 1 0 1\n0 1 2 3\n"), "--mappers", "tetflow",
+        "--frames", "1", says="nothing to render")
+    # estimate --from-report: the report's own boards and size, its fields checked.
+    bad("estimate: --from-report with --boards", "estimate", "--from-report", report, "--boards", "4",
+        says="--from-report")
+    for label, text, says in (("zero tetrahedra", {"board_tetrahedra": [0, 0], "size": [64, 64],
+                                                   "triangles_per_tet": 3.5}, "board_tetrahedra"),
+                              ("a size in words", {"board_tetrahedra": [5], "size": ["64", "64"],
+                                                   "triangles_per_tet": 3.5}, "size"),
+                              ("a negative size", {"board_tetrahedra": [5], "size": [-64, 64],
+                                                   "triangles_per_tet": 3.5}, "size"),
+                              ("not an object", [1, 2], "not a JSON object")):
+        bad("estimate: a report with %s" % label, "estimate", "--from-report",
+            write("r.json", json.dumps(text)), says=says)
     rc, so, se = tetflow("bench", spx, "--boards", "1,4", "--frames", "1", "--size", "64x64", "--json", bench)
     check(rc == 0, "bench --boards runs (%s)" % se.strip()[-200:])
     if rc == 0:

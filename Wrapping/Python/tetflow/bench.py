@@ -11,15 +11,13 @@ per tetrahedron beyond the input (the renderer's tables and buffers + step
 I's tetrahedral copy).
 """
 
-import json
-import math
 import os
 import shutil
 import subprocess
 import sys
 import time
 
-from .io import TetFlowError, read_dataset, run
+from .io import TetFlowError, read_dataset, run, write_atomically
 
 NAMED = {
     "spx": ("spx/spx.off", None, "Scalar"),
@@ -42,8 +40,7 @@ def data_dir():
 
 def load(name):
     """(label, tetrahedra) of a named dataset, 'demo', or a file."""
-    import tetflow
-    from .cli import select_array
+    from .cli import preprocess
     if name == "demo" or name.startswith("demo@"):
         from .demo import MAX_SCALE, MIN_SCALE, make_demo
         try:
@@ -60,12 +57,8 @@ def load(name):
     else:
         data = read_dataset(name)
         array = None
-    assoc, array = select_array(data, array)
-    pre = tetflow.vtkTetrahedralMeshPreprocessor()
-    pre.SetInputData(data)
-    pre.SetInputArrayToProcess(0, 0, 0, assoc, array)
-    run(pre, name)
-    return os.path.basename(name), pre.GetOutput()
+    _, tets, _ = preprocess(data, array, name)
+    return os.path.basename(name), tets
 
 
 def make_mapper(kind, tets):
@@ -202,7 +195,7 @@ def boards_sweep(label, tets, prop, size, frames, boards_list, cost=1):
     """Frame time, replication, balance and PixelFlow's frame rate against
     the number of renderer boards (the image filter, no window)."""
     import tetflow
-    from .estimate import PIXELFLOW, pixelflow_estimate
+    from .estimate import pixelflow_estimate
     from .scene import make_camera
     rows = []
     n = tets.GetNumberOfCells()
@@ -250,24 +243,17 @@ def scaling(path, frames, kinds, multisamples=0):
     demo at several scales, 512x512), against pixels (the demo, 256..1024
     square) and against boards (the demo, 1..36 boards, 512x512), TetFlow
     with the VTK mappers on the same axes where they apply."""
-    import math as _math
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from .scene import make_property
+    from .scene import default_property
     results = {"tets": {}, "pixels": {}, "boards": []}
     meshes = [load("demo@%g" % s) for s in (0.5, 1.0, 1.5, 2.0)]
-
-    def prop_for(tets):
-        arr = tets.GetPointData().GetScalars()
-        b = tets.GetBounds()
-        diag = _math.sqrt((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) or 1.0
-        return make_property(arr.GetRange(), None, None, diag / 10.0)
 
     for kind in kinds:
         rows = []
         for label, tets in meshes:
-            r = time_mapper(kind, tets, prop_for(tets), (512, 512), frames, multisamples)
+            r = time_mapper(kind, tets, default_property(tets), (512, 512), frames, multisamples)
             rows.append((tets.GetNumberOfCells(), r["seconds_per_frame"]))
             print("  scaling: %-9s %8d tets  %.3f s/frame" % (kind, rows[-1][0], rows[-1][1]))
             sys.stdout.flush()
@@ -276,12 +262,12 @@ def scaling(path, frames, kinds, multisamples=0):
     for kind in kinds:
         rows = []
         for side in (256, 512, 768, 1024):
-            r = time_mapper(kind, demo, prop_for(demo), (side, side), frames, multisamples)
+            r = time_mapper(kind, demo, default_property(demo), (side, side), frames, multisamples)
             rows.append((side * side, r["seconds_per_frame"]))
             print("  scaling: %-9s %8d pixels %.3f s/frame" % (kind, side * side, rows[-1][1]))
             sys.stdout.flush()
         results["pixels"][kind] = rows
-    sweep = boards_sweep(label, demo, prop_for(demo), (512, 512), frames, [1, 2, 4, 8, 16, 36])
+    sweep = boards_sweep(label, demo, default_property(demo), (512, 512), frames, [1, 2, 4, 8, 16, 36])
     results["boards"] = [(r["boards"], r["seconds_per_frame"]) for r in sweep["boards_sweep"]]
 
     fig, axes = plt.subplots(1, 3, figsize=(13, 4))
@@ -303,7 +289,7 @@ def scaling(path, frames, kinds, multisamples=0):
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize="small")
     from .cli import save_figure
-    save_figure(fig, path)
+    write_atomically(path, lambda tmp: save_figure(fig, tmp))
     print("wrote %s" % path)
     return results
 
@@ -317,15 +303,13 @@ def sorts_bench(label, tets, frames):
     import numpy as np
     import tetflow
     from vtkmodules.util import numpy_support
-    from .scene import make_camera, make_property
+    from .scene import default_property, make_camera
     delaunay = tetflow.vtkCGALDelaunayTetrahedralizer()
     delaunay.SetInputData(tets)
     run(delaunay, "Delaunay tetrahedralization")
     mesh = delaunay.GetOutput()
-    arr = mesh.GetPointData().GetScalars()
     b = mesh.GetBounds()
-    diag = math.sqrt((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) or 1.0
-    prop = make_property(arr.GetRange(), None, None, diag / 10.0)
+    prop = default_property(mesh)
     row = {"dataset": label, "delaunay_tetrahedra": mesh.GetNumberOfCells(), "sorts": {}}
     images = {}
     for method, name in ((1, "circumsphere"), (2, "topological")):
@@ -365,7 +349,8 @@ def cmd_bench(args):
         cmd = ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24 -noreset", sys.executable, "-m", "tetflow.cli"]
         return subprocess.call(cmd + sys.argv[1:], env=env)
     import vtk
-    from .scene import make_property
+    from .io import check_outputs
+    from .scene import default_property
     if args.frames < 1 or args.frames > 1000:
         raise TetFlowError("--frames must be between 1 and 1000, not %d" % args.frames)
     if args.rounds < 1 or args.rounds > 100:
@@ -376,20 +361,26 @@ def cmd_bench(args):
     for k in kinds:
         if k not in MAPPERS:
             raise TetFlowError("unknown mapper '%s' (choose from %s)" % (k, ", ".join(MAPPERS)))
-    results = []
-    if args.scaling:
-        results = scaling(args.scaling, args.frames, kinds, args.multisamples)
+    if not kinds and not args.sorts and not args.boards:
+        raise TetFlowError("--mappers needs at least one of %s" % ", ".join(MAPPERS))
+    # (The outputs checked before the benchmark runs, not after.)
+    check_outputs([x for x in (args.json, args.scaling) if x],
+                  [x for x in args.inputs if os.path.exists(x)])
+
+    def write_results(results):
         if args.json:
             from .cli import write_json
-            write_json(args.json, {"scaling": results})
+            write_atomically(args.json, lambda tmp: write_json(tmp, results))
+
+    results = []
+    if args.scaling:
+        write_results({"scaling": scaling(args.scaling, args.frames, kinds, args.multisamples)})
         return 0
     if args.sorts:
         for name in (args.inputs or ["demo", "demo@2"]):
             label, tets = load(name)
             results.append(sorts_bench(label, tets, args.frames))
-        if args.json:
-            from .cli import write_json
-            write_json(args.json, {"results": results})
+        write_results({"results": results})
         return 0
     if args.boards:
         try:
@@ -400,22 +391,13 @@ def cmd_bench(args):
             raise TetFlowError("--boards takes a list like 1,2,4,16,64 (each 1..4096), not '%s'" % args.boards)
         for name in (args.inputs or ["post"]):
             label, tets = load(name)
-            arr = tets.GetPointData().GetScalars() or tets.GetCellData().GetScalars()
-            b = tets.GetBounds()
-            diag = math.sqrt((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) or 1.0
-            results.append(boards_sweep(label, tets, make_property(arr.GetRange(), None, None, diag / 10.0),
-                                        args.size, args.frames, boards_list,
+            results.append(boards_sweep(label, tets, default_property(tets), args.size, args.frames, boards_list,
                                         0 if args.partition_cost == "cells" else 1))
-        if args.json:
-            from .cli import write_json
-            write_json(args.json, {"results": results})
+        write_results({"results": results})
         return 0
     for name in (args.inputs or DEFAULT):
         label, tets = load(name)
-        arr = tets.GetPointData().GetScalars() or tets.GetCellData().GetScalars()
-        b = tets.GetBounds()
-        diag = math.sqrt((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) or 1.0
-        prop = make_property(arr.GetRange(), None, None, diag / 10.0)
+        prop = default_property(tets)
         n = tets.GetNumberOfCells()
         row = {"dataset": label, "tetrahedra": n, "size": list(args.size), "multisamples": args.multisamples,
                "window_seconds_per_frame": window_seconds(args.size, args.multisamples, 10), "rounds": args.rounds,
@@ -444,9 +426,7 @@ def cmd_bench(args):
                 r["time_vs_tetflow"] = r["seconds_per_frame"] / base["seconds_per_frame"]
         results.append(row)
         print_row(row)
-    if args.json:
-        from .cli import write_json
-        write_json(args.json, {"results": results})
+    write_results({"results": results})
     return 0
 
 

@@ -10,7 +10,7 @@ import os
 import sys
 import time
 
-from .io import TetFlowError, atomic_output, read_dataset, run
+from .io import OutputFiles, TetFlowError, _ErrorCatcher, check_outputs, quiet_stderr, read_dataset, run
 
 MAX_SIDE = 16384
 TOPOLOGIES = ["sequential-send", "linear-chain", "binary-tree", "binary-swap", "direct-send"]
@@ -82,7 +82,7 @@ def finite(name):
 
 
 # Camera and opacity unless the command line says otherwise.
-GENERIC_VIEW = {"azimuth": 30.0, "elevation": 20.0, "zoom": 1.0, "opacity": None, "unit_fraction": 0.1}
+GENERIC_VIEW = {"azimuth": 30.0, "elevation": 20.0, "zoom": 1.0, "opacity": None}
 
 
 def load_input(args, progress):
@@ -123,23 +123,32 @@ def prepare(args, progress):
     return data, pre, tets, f, prop, cam
 
 
-def load_scene(args, progress):
-    """The input's tetrahedra (step I) and what the filter is set up from:
-    the array's association, the scalar range and the bounds."""
+def preprocess(data, array, what, progress=None):
+    """Step I on data's array (by name, or the first one): (the
+    preprocessor, its tetrahedra, the array's association); an error if
+    nothing is left to render."""
     import tetflow
-    data = load_input(args, progress)
-    assoc, name = select_array(data, args.array)
+    assoc, name = select_array(data, array)
     pre = tetflow.vtkTetrahedralMeshPreprocessor()
     pre.SetInputData(data)
     pre.SetInputArrayToProcess(0, 0, 0, assoc, name)
-    progress.watch(pre, "preparing")
-    run(pre, "preprocessing")
+    if progress:
+        progress.watch(pre, "preparing")
+    run(pre, "%s: preprocessing" % what)
     tets = pre.GetOutput()
     if tets.GetNumberOfCells() == 0:
-        raise TetFlowError("nothing to render: %d cells, %d degenerate, %d with NaN or infinite scalars, "
+        raise TetFlowError("%s: nothing to render: %d cells, %d degenerate, %d with NaN or infinite scalars, "
                            "%d with non-finite coordinates"
-                           % (pre.GetNumberOfInputCells(), pre.GetNumberOfDegenerateTetrahedra(),
+                           % (what, pre.GetNumberOfInputCells(), pre.GetNumberOfDegenerateTetrahedra(),
                               pre.GetNumberOfNaNTetrahedra(), pre.GetNumberOfNonFiniteTetrahedra()))
+    return pre, tets, assoc
+
+
+def load_scene(args, progress):
+    """The input's tetrahedra (step I) and what the filter is set up from:
+    the array's association, the scalar range and the bounds."""
+    data = load_input(args, progress)
+    pre, tets, assoc = preprocess(data, args.array, args.input, progress)
     arr = tets.GetCellData().GetScalars() if pre.GetCellScalars() else tets.GetPointData().GetScalars()
     scene = {"association": 1 if pre.GetCellScalars() else int(assoc), "range": list(arr.GetRange()),
              "bounds": list(tets.GetBounds())}
@@ -150,19 +159,18 @@ def make_filter(args, tets, scene, cls=None):
     """The image filter for args on tets, its property and camera (all made
     from `scene` alone, so that every MPI rank builds the same ones)."""
     import tetflow
-    from .scene import make_camera, make_property
+    from .scene import UNIT_FRACTION, diagonal, make_camera, make_property
     rng, b = scene["range"], scene["bounds"]
-    diag = math.sqrt((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) or 1.0
     # The demo has its own look (a tent opacity about the free stream);
     # anything given on the command line wins.
-    view = dict(GENERIC_VIEW)
+    view = dict(GENERIC_VIEW, unit_fraction=UNIT_FRACTION)
     if args.input == "demo":
         from .demo import DEMO_VIEW, demo_opacity
         view = dict(DEMO_VIEW, opacity=demo_opacity(rng))
     for key in ("azimuth", "elevation", "zoom", "opacity"):
         if getattr(args, key) is not None:
             view[key] = getattr(args, key)
-    unit = args.unit_distance if args.unit_distance else diag * view["unit_fraction"]
+    unit = args.unit_distance if args.unit_distance is not None else diagonal(b) * view["unit_fraction"]
     prop = make_property(rng, args.colormap, view["opacity"], unit)
     w, h = args.size
     cam = make_camera(b, w, h, view["azimuth"], view["elevation"], view["zoom"], args.parallel)
@@ -218,38 +226,35 @@ def statistics(f, pre, seconds):
     }
 
 
-def write_png(path, rgb):
+def write_png(path, rgb, shown=None):
+    """rgb (h x w x 3 bytes, row 0 at the top) to the PNG file path; errors
+    name the file as `shown` (the output a temporary file stands for)."""
     from vtkmodules.util import numpy_support
     from vtkmodules.vtkCommonDataModel import vtkImageData
     from vtkmodules.vtkIOImage import vtkPNGWriter
+    shown = shown or path
     h, w, _ = rgb.shape
     img = vtkImageData()
     img.SetDimensions(w, h, 1)
     arr = numpy_support.numpy_to_vtk(rgb.reshape(-1, 3), deep=1)
     img.GetPointData().SetScalars(arr)
-    tmp = atomic_output(path)
-    try:
-        writer = vtkPNGWriter()
-        writer.SetFileName(tmp)
-        writer.SetInputData(img)
-        from .io import _ErrorCatcher
-        catcher = _ErrorCatcher(writer)
+    writer = vtkPNGWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(img)
+    catcher = _ErrorCatcher(writer)
+    with quiet_stderr():  # (libpng prints its own complaints)
         writer.Write()  # Update() would not encode the PNG
-        catcher.check(path)
-        if os.path.getsize(tmp) == 0:
-            raise TetFlowError("%s: could not be written" % path)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+    catcher.check(shown)
+    if not os.path.exists(path) or os.path.getsize(path) == 0:
+        raise TetFlowError("%s: could not be written" % shown)
 
 
-def write_layers(path, f, half=False):
+def write_layers(path, f, half=False, shown=None):
     """One multi-part OpenEXR file: a part per board layer, then the composite;
     the composite's comments give the boards' compositing order."""
     import tetflow
     from vtkmodules.vtkCommonDataModel import vtkImageData
-    from .io import _ErrorCatcher
+    shown = shown or path
     writer = tetflow.vtkMultiPartEXRWriter()
     writer.SetFileName(path)
     writer.SetHalfFloat(half)
@@ -258,16 +263,16 @@ def write_layers(path, f, half=False):
     for r in range(boards):
         image = vtkImageData()
         if not f.GetLayer(r, image):
-            raise TetFlowError("%s: board %d has no layer" % (path, r))
+            raise TetFlowError("%s: board %d has no layer" % (shown, r))
         images.append(image)
         writer.AddPart("board %d" % r, image)
     order = ",".join(str(f.GetBoardOrder(i)) for i in range(boards))
     writer.AddPart("composite", f.GetOutput(), "front-to-back board order: " + order)
     catcher = _ErrorCatcher(writer)
     ok = writer.Write()
-    catcher.check(path)
+    catcher.check(shown)
     if not ok:
-        raise TetFlowError("%s: could not be written" % path)
+        raise TetFlowError("%s: could not be written" % shown)
 
 
 def write_timeline(path, f):
@@ -295,29 +300,27 @@ def write_timeline(path, f):
 
 
 def save_figure(fig, path):
-    """A matplotlib figure to PNG, atomically (temporary name, then renamed)."""
+    """A matplotlib figure to the PNG file path."""
     import matplotlib.pyplot as plt
-    fig.tight_layout()
-    tmp = atomic_output(path)
     try:
-        fig.savefig(tmp, format="png", dpi=90)
-        os.replace(tmp, path)
+        fig.tight_layout()
+        fig.savefig(path, format="png", dpi=90)
     finally:
         plt.close(fig)
-        if os.path.exists(tmp):
-            os.unlink(tmp)
 
 
 def write_json(path, data):
-    tmp = atomic_output(path)
-    try:
-        with open(tmp, "w") as f:
-            json.dump(data, f, indent=2, sort_keys=True)
-            f.write("\n")
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+    with open(path, "w") as f:
+        json.dump(data, f, indent=2, sort_keys=True)
+        f.write("\n")
+
+
+def render_outputs(args):
+    """The render command's output files, checked before any work."""
+    outputs = [args.output] + [x for x in (args.report, args.layers, args.timeline) if x]
+    check_outputs(outputs, [args.input if args.input != "demo" else None, args.q])
+    if args.unit_distance is not None and not args.unit_distance > 0:
+        raise TetFlowError("--unit-distance must be positive, not %g" % args.unit_distance)
 
 
 def cmd_render(args):
@@ -328,10 +331,7 @@ def cmd_render(args):
         raise TetFlowError("--renderers must be between 1 and 4096, not %d" % args.renderers)
     if args.mpi:
         return cmd_render_mpi(args)
-    for out in [args.output] + [x for x in (args.report, args.layers, args.timeline) if x]:
-        d = os.path.dirname(os.path.abspath(out))
-        if not os.path.isdir(d):
-            raise TetFlowError("%s: the directory does not exist" % out)
+    render_outputs(args)
     start = time.time()
     progress = Progress(sys.stderr.isatty())
     data, pre, tets, f, prop, cam = prepare(args, progress)
@@ -340,13 +340,14 @@ def cmd_render(args):
     w, h = args.size
     rgba = numpy_support.vtk_to_numpy(f.GetOutput().GetPointData().GetScalars()).reshape(h, w, 4)
     rgb = composite_over(rgba, args.background)
-    if args.layers:
-        write_layers(args.layers, f, args.layers_half)
-    write_png(args.output, np.ascontiguousarray(rgb))
-    if args.report:
-        write_json(args.report, statistics(f, pre, time.time() - start))
-    if args.timeline:
-        write_timeline(args.timeline, f)
+    with OutputFiles() as outputs:
+        if args.layers:
+            write_layers(outputs.temporary(args.layers), f, args.layers_half, args.layers)
+        write_png(outputs.temporary(args.output), np.ascontiguousarray(rgb), args.output)
+        if args.report:
+            write_json(outputs.temporary(args.report), statistics(f, pre, time.time() - start))
+        if args.timeline:
+            write_timeline(outputs.temporary(args.timeline), f)
     return 0
 
 
@@ -385,9 +386,7 @@ def cmd_render_mpi(args):
     failure, scene, tets, pre = None, None, vtkUnstructuredGrid(), None
     if rank == 0:
         try:
-            for out in [args.output] + [x for x in (args.report, args.timeline) if x]:
-                if not os.path.isdir(os.path.dirname(os.path.abspath(out))):
-                    raise TetFlowError("%s: the directory does not exist" % out)
+            render_outputs(args)
             _, pre, tets, scene = load_scene(args, Progress(sys.stderr.isatty()))
         except TetFlowError as error:
             failure = str(error)
@@ -404,13 +403,15 @@ def cmd_render_mpi(args):
     if rank == 0:
         w, h = args.size
         rgba = numpy_support.vtk_to_numpy(f.GetOutput().GetPointData().GetScalars()).reshape(h, w, 4)
-        write_png(args.output, np.ascontiguousarray(composite_over(rgba, args.background)))
-        if args.report:
-            report = statistics(f, pre, time.time() - start)
-            report["mpi"] = mpi_report(f, ranks)
-            write_json(args.report, report)
-        if args.timeline:
-            write_timeline(args.timeline, f)
+        with OutputFiles() as outputs:
+            write_png(outputs.temporary(args.output), np.ascontiguousarray(composite_over(rgba, args.background)),
+                      args.output)
+            if args.report:
+                report = statistics(f, pre, time.time() - start)
+                report["mpi"] = mpi_report(f, ranks)
+                write_json(outputs.temporary(args.report), report)
+            if args.timeline:
+                write_timeline(outputs.temporary(args.timeline), f)
     comm.Barrier()
     return 0
 
@@ -470,7 +471,7 @@ def add_view_options(p):
                    help="ScalarOpacityUnitDistance (default: a tenth of the diagonal)")
     p.add_argument("--sort", choices=["auto", "circumsphere", "topological", "centroid"], default="auto")
     p.add_argument("--demo-scale", type=finite("--demo-scale"), default=1.0,
-                   help="resolution factor of the demo scene (cells grow as its cube)")
+                   help="resolution factor of the demo scene (tets grow about as its 2.4th power)")
 
 
 def build_parser():
@@ -518,7 +519,7 @@ def build_parser():
     e.add_argument("--preset", default="pixelflow")
     e.add_argument("--boards", type=int)
     e.add_argument("--from-report", help="a JSON report of tetflow render: PixelFlow for that dataset and view")
-    e.add_argument("--size", default="1280x1024")
+    e.add_argument("--size", default=None, help="image size WxH (default 1280x1024)")
     e.add_argument("--tets", type=int)
     e.add_argument("--triangles-per-tet", type=finite("--triangles-per-tet"))
     e.add_argument("--json", action="store_true", help="print JSON")
@@ -541,16 +542,19 @@ def fail(message):
 
 
 def main(argv=None):
-    from vtkmodules.vtkCommonCore import vtkLogger, vtkObject
-    # Errors reach the user as one line through our observers, not VTK's log.
-    vtkObject.GlobalWarningDisplayOff()
+    from vtkmodules.vtkCommonCore import vtkLogger, vtkOutputWindow, vtkStringOutputWindow
+    # Errors reach the user as one line through our observers (run()), not
+    # VTK's output window or log.  (Not GlobalWarningDisplayOff(): in VTK
+    # 9.1 it stops the error events too, and with them every message.)
+    vtkOutputWindow.SetInstance(vtkStringOutputWindow())
     vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
     try:
         parser = build_parser()
         args = parser.parse_args(argv)
         if args.command is None:
             raise TetFlowError("a command is required: render, bench or estimate (see tetflow --help)")
-        args.size = parse_size(args.size)
+        if args.size is not None:
+            args.size = parse_size(args.size)
         if args.command == "render":
             return cmd_render(args)
         if args.command == "estimate":
@@ -566,6 +570,8 @@ def main(argv=None):
         return fail("interrupted")
     except MemoryError:
         return fail("out of memory")
+    except OSError as e:  # an output that cannot be written (disk full, no permission)
+        return fail("%s: %s" % (e.filename, e.strerror) if e.filename and e.strerror else str(e))
     except Exception as e:  # never a traceback
         return fail("internal error: %s: %s" % (type(e).__name__, e))
 

@@ -274,8 +274,8 @@ def demo_opacity(scalar_range):
 
 def make_demo(scale=1.0, watch=None):
     """The default scene: a vtkUnstructuredGrid of tetrahedra with the point
-    array "Density".  About 70,000 tets at scale 1, growing as scale^3
-    (scale 3: about 2 million).  watch(mesher), if given, is called with the
+    array "Density".  About 73,000 tets at scale 1, growing about as
+    scale^2.4 (scale 3: about 0.94 million).  watch(mesher), if given, is called with the
     TetGen filter before it runs (for progress)."""
     import tetflow
     if not MIN_SCALE <= scale <= MAX_SCALE:
@@ -289,7 +289,8 @@ def make_demo(scale=1.0, watch=None):
     mesher.Update()
     grid = mesher.GetOutput()
     if grid.GetNumberOfCells() == 0:
-        raise RuntimeError("TetGen could not mesh the demo scene")
+        from .io import TetFlowError
+        raise TetFlowError("TetGen could not mesh the demo scene at scale %g" % scale)
     pts = numpy_support.vtk_to_numpy(grid.GetPoints().GetData())
     density = numpy_support.numpy_to_vtk(density_field(pts).astype(np.float32), deep=1)
     density.SetName("Density")

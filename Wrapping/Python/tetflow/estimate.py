@@ -16,6 +16,7 @@ million = 36 * 10^6 / 3.64) uses 3.64.  The estimate uses 3.60 unless
 """
 
 import json
+import math
 import sys
 
 from .io import TetFlowError
@@ -86,9 +87,20 @@ def from_report(path, triangles_per_tet=None, p=PIXELFLOW):
     try:
         with open(path) as f:
             report = json.load(f)
-        tets = [int(t) for t in report["board_tetrahedra"]]
-        width, height = report["size"]
-        t = triangles_per_tet if triangles_per_tet is not None else float(report["triangles_per_tet"])
+        if not isinstance(report, dict):
+            raise ValueError("not a JSON object")
+        tets = report["board_tetrahedra"]
+        size = report["size"]
+        t = triangles_per_tet if triangles_per_tet is not None else report["triangles_per_tet"]
+        # (Exact types: a report is written by tetflow render, and "64"
+        # or 1.5 pixels would be a different file.)
+        if not (isinstance(tets, list) and tets and all(type(x) is int and x >= 0 for x in tets) and sum(tets) > 0):
+            raise ValueError("board_tetrahedra must be a non-empty list of counts, not all zero")
+        if not (isinstance(size, list) and len(size) == 2 and all(type(x) is int and x > 0 for x in size)):
+            raise ValueError("size must be two positive integers")
+        if isinstance(t, bool) or not isinstance(t, (int, float)) or not math.isfinite(t) or t <= 0:
+            raise ValueError("triangles_per_tet must be a positive number")
+        width, height = size
     except (OSError, ValueError, KeyError, TypeError) as e:
         raise TetFlowError("%s: not a tetflow render report (%s)" % (path, e))
     est = pixelflow_estimate(len(tets), width, height, None, t, p)
@@ -103,12 +115,18 @@ def from_report(path, triangles_per_tet=None, p=PIXELFLOW):
 def cmd_estimate(args):
     if args.preset != "pixelflow":
         raise TetFlowError("unknown preset '%s' (available: pixelflow)" % args.preset)
-    w, h = args.size
     if args.from_report:
+        # (The report holds the boards, their tetrahedra and the image size.)
+        given = [name for name, v in (("--boards", args.boards), ("--size", args.size), ("--tets", args.tets))
+                 if v is not None]
+        if given:
+            raise TetFlowError("--from-report takes the boards, tetrahedra and size from the report: "
+                               "drop %s" % ", ".join(given))
         est = from_report(args.from_report, args.triangles_per_tet)
     elif args.boards is None:
         raise TetFlowError("estimate needs --boards N (or --from-report FILE)")
     else:
+        w, h = args.size or (1280, 1024)
         est = pixelflow_estimate(args.boards, w, h, args.tets, args.triangles_per_tet)
     if args.json:
         json.dump(est, sys.stdout, indent=2, sort_keys=True)

@@ -1,10 +1,13 @@
 """Reading input datasets by file name, and writing outputs atomically."""
 
+import contextlib
 import os
+import re
+import sys
 import tempfile
 
-from vtkmodules.vtkCommonCore import vtkCommand, vtkOutputWindow
-from vtkmodules.vtkCommonDataModel import vtkDataSet, vtkMultiBlockDataSet, vtkCompositeDataSet
+from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkCommonDataModel import vtkDataSet, vtkCompositeDataSet
 from vtkmodules.vtkFiltersCore import vtkAppendFilter
 
 
@@ -15,32 +18,38 @@ class TetFlowError(Exception):
 class _ErrorCatcher:
     """Collects VTK error events of an algorithm instead of printing them."""
 
+    # (VTK reads the call data's type from the observer itself: for an
+    # instance, from its class, not from its __call__.)
+    CallDataType = 'string0'
+
     def __init__(self, algorithm):
         self.messages = []
         algorithm.AddObserver(vtkCommand.ErrorEvent, self)
         algorithm.AddObserver(vtkCommand.WarningEvent, self._warning)
 
     def __call__(self, obj, event, calldata=None):
-        self.messages.append(str(calldata) if calldata else "unknown error")
-
-    __call__.CallDataType = 'string0'
+        self.messages.append(str(calldata) if calldata else "")
 
     def _warning(self, obj, event, calldata=None):
         pass
 
     _warning.CallDataType = 'string0'
 
-    def check(self, what):
+    def check(self, what, failure="failed"):
+        """TetFlowError('what: message') if an error came (the message's
+        last line, less VTK's 'vtkClass (0x...): ' prefix)."""
         if self.messages:
-            text = " ".join(m.strip().splitlines()[-1] for m in self.messages if m.strip())
-            raise TetFlowError("%s: %s" % (what, text or "failed"))
+            lines = [m.strip().splitlines()[-1] for m in self.messages if m.strip()]
+            text = " ".join(re.sub(r"^\w+ \(0x[0-9a-fA-F]+\): ", "", line) for line in lines)
+            raise TetFlowError("%s: %s" % (what, text or failure))
 
 
-def run(algorithm, what):
-    """Updates an algorithm, turning VTK errors into TetFlowError."""
+def run(algorithm, what, failure="failed"):
+    """Updates an algorithm, turning VTK errors into TetFlowError (failure:
+    the words for an error that came without a message)."""
     catcher = _ErrorCatcher(algorithm)
     algorithm.Update()
-    catcher.check(what)
+    catcher.check(what, failure)
     return algorithm
 
 
@@ -60,18 +69,11 @@ def _merge_blocks(data, what):
             # Keep a single structured block structured: it then splits into
             # the classic alternating five tetrahedra per hexahedron.
             return blocks[0]
-        append = vtkAppendFilter()
-        it = data.NewIterator()
-        it.InitTraversal()
-        count = 0
-        while not it.IsDoneWithTraversal():
-            block = it.GetCurrentDataObject()
-            if isinstance(block, vtkDataSet) and block.GetNumberOfCells() > 0:
-                append.AddInputData(block)
-                count += 1
-            it.GoToNextItem()
-        if count == 0:
+        if not blocks:
             raise TetFlowError("%s: the file holds no cells" % what)
+        append = vtkAppendFilter()
+        for block in blocks:
+            append.AddInputData(block)
         append.Update()
         return append.GetOutput()
     raise TetFlowError("%s: unsupported data type %s" % (what, data.GetClassName()))
@@ -106,7 +108,14 @@ def read_dataset(path, q=None, progress=None):
     elif ext in (".ex2", ".exo", ".e", ".exii", ".g"):
         from vtkmodules.vtkIOExodus import vtkExodusIIReader
         reader = vtkExodusIIReader()
-        if not reader.CanReadFile(path):
+        # (NetCDF's library prints its own complaints about other files.)
+        with open(path, "rb") as f:
+            magic = f.read(8)
+        if not (magic[:3] == b"CDF" and magic[3:4] in (b"\x01", b"\x02", b"\x05")) and magic != b"\x89HDF\r\n\x1a\n":
+            raise TetFlowError("%s: not an Exodus II file (not NetCDF)" % path)
+        with quiet_stderr():
+            readable = reader.CanReadFile(path)
+        if not readable:
             raise TetFlowError("%s: not an Exodus II file" % path)
         reader.SetFileName(path)
         reader.UpdateInformation()
@@ -140,11 +149,86 @@ def read_dataset(path, q=None, progress=None):
                            "PLOT3D .bin/.xyz with --q, .off, .node/.ele)" % (path, ext))
     if progress:
         progress.watch(reader, "reading")
-    run(reader, path)
-    data = _merge_blocks(reader.GetOutputDataObject(0), path)
+    run(reader, path, "could not be read")
+    data = reader.GetOutputDataObject(0)
+    if data is None:
+        raise TetFlowError("%s: could not be read" % path)
+    data = _merge_blocks(data, path)
     if data.GetNumberOfCells() == 0 or data.GetNumberOfPoints() == 0:
         raise TetFlowError("%s: the file holds no cells" % path)
     return data
+
+
+@contextlib.contextmanager
+def quiet_stderr():
+    """The process's stderr (file descriptor 2, where C libraries such as
+    libpng and NetCDF print) sent to /dev/null while inside."""
+    sys.stderr.flush()
+    saved = os.dup(2)
+    try:
+        with open(os.devnull, "w") as null:
+            os.dup2(null.fileno(), 2)
+        yield
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
+
+
+def check_outputs(outputs, inputs=()):
+    """Refuses, before any work, outputs that cannot be written: in a
+    directory that does not exist, a directory themselves, one file named
+    twice, or an input (which the output would destroy)."""
+    taken = {os.path.realpath(i): "an input" for i in inputs if i and os.path.exists(i)}  # (and the outputs so far)
+    for out in outputs:
+        if os.path.isdir(out):
+            raise TetFlowError("%s: is a directory" % out)
+        if not os.path.isdir(os.path.dirname(os.path.abspath(out))):
+            raise TetFlowError("%s: the directory does not exist" % out)
+        real = os.path.realpath(out)
+        if real in taken:
+            raise TetFlowError("%s: is also %s; refusing to write over it" % (out, taken[real]))
+        taken[real] = "an output named before it"
+
+
+class OutputFiles:
+    """A command's output files, all or none: each is written under a
+    temporary name beside it (temporary(path)) and renamed into place when
+    the block ends without an error, one after another; an error removes
+    them all, so that a failure leaves no output, and none half-written."""
+
+    def __init__(self):
+        self._pending = []
+
+    def __enter__(self):
+        return self
+
+    def temporary(self, path):
+        tmp = atomic_output(path)
+        self._pending.append((tmp, path))
+        return tmp
+
+    def __exit__(self, kind, value, traceback):
+        try:
+            if kind is None:
+                for tmp, path in self._pending:
+                    os.replace(tmp, path)
+        except OSError as error:
+            value = error
+        finally:
+            for tmp, _ in self._pending:
+                if os.path.exists(tmp):
+                    os.unlink(tmp)
+        if isinstance(value, OSError):
+            # (A write's failure names the output, not its temporary file.)
+            name = dict(self._pending).get(value.filename, value.filename)
+            raise TetFlowError("%s: cannot be written: %s" % (name, value.strerror or value)) from value
+        return False
+
+
+def write_atomically(path, writer):
+    """writer(name) writes one output; it appears at path only if it succeeds."""
+    with OutputFiles() as outputs:
+        writer(outputs.temporary(path))
 
 
 def atomic_output(path):
@@ -152,7 +236,12 @@ def atomic_output(path):
     directory = os.path.dirname(os.path.abspath(path))
     if not os.path.isdir(directory):
         raise TetFlowError("%s: the directory does not exist" % path)
-    fd, tmp = tempfile.mkstemp(prefix=".tetflow-", suffix=os.path.splitext(path)[1], dir=directory)
+    if os.path.isdir(path):
+        raise TetFlowError("%s: is a directory" % path)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=".tetflow-", suffix=os.path.splitext(path)[1], dir=directory)
+    except OSError as error:
+        raise TetFlowError("%s: cannot be written: %s" % (path, error.strerror or error)) from error
     os.close(fd)
     # mkstemp makes the file private; an output gets the usual permissions.
     umask = os.umask(0)

@@ -72,6 +72,24 @@ def _load_colormap(spec):
     return {"ColorSpace": data.get("ColorSpace", "RGB"), "RGBPoints": points}, False
 
 
+def diagonal(bounds):
+    """The length of a bounding box's diagonal (1 for an empty or flat-to-a-point box)."""
+    b = bounds
+    return math.sqrt((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) or 1.0
+
+
+# The unit distance of the opacity unless told: a tenth of the diagonal.
+UNIT_FRACTION = 0.1
+
+
+def default_property(tets):
+    """The transfer function of the generic view (bench, tests): the default
+    colour map and opacity over the scalars' range, unit distance a tenth of
+    the bounds' diagonal."""
+    arr = tets.GetPointData().GetScalars() or tets.GetCellData().GetScalars()
+    return make_property(arr.GetRange(), None, None, diagonal(tets.GetBounds()) * UNIT_FRACTION)
+
+
 def make_property(scalar_range, colormap=None, opacity=None, unit_distance=1.0):
     """vtkVolumeProperty from a colour map and an opacity spec.
 
