@@ -4,6 +4,7 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <sstream>
 
@@ -91,21 +92,42 @@ void vtkCompositionNetworkSimulator::BinarySwapStep(
 bool vtkCompositionNetworkSimulator::Run(int width, int height, const std::vector<const float*>& layers,
   const std::vector<int>& order, const double* renderTimes, float* out, const int* coveredBoxes)
 {
+  // (A failed run leaves no result of the one before.)
+  this->Events.clear();
+  this->BytesSent = 0.0;
+  this->NumberOfMessages = 0;
+  this->FrameTime = 0.0;
   const int R = static_cast<int>(layers.size());
   if (R < 1 || static_cast<int>(order.size()) != R || width < 1 || height < 1 || !out)
   {
     vtkErrorMacro("Run needs R >= 1 layers, their order and an output.");
     return false;
   }
-  if (this->LinkBandwidth <= 0.0 || this->CompositeRate <= 0.0 || this->RegionSize[0] < 1 ||
-    this->RegionSize[1] < 1 || this->LinkLatency < 0.0 || this->BytesPerPixel < 0.0)
+  std::vector<char> seen(R, 0);
+  for (int b = 0; b < R; ++b)
   {
-    vtkErrorMacro("Bandwidth, composite rate and region size must be positive.");
+    if (order[b] < 0 || order[b] >= R || seen[order[b]] || !layers[b])
+    {
+      vtkErrorMacro("Run needs the order to be a permutation of the " << R << " boards, each with a layer.");
+      return false;
+    }
+    seen[order[b]] = 1;
+    if (renderTimes && !(std::isfinite(renderTimes[b]) && renderTimes[b] >= 0.0))
+    {
+      vtkErrorMacro("Board " << b << "'s render time is " << renderTimes[b] << ": it must be finite, >= 0.");
+      return false;
+    }
+  }
+  // (Written so that NaN fails too.)
+  if (!(this->LinkBandwidth > 0.0 && std::isfinite(this->LinkBandwidth)) ||
+    !(this->CompositeRate > 0.0 && std::isfinite(this->CompositeRate)) || this->RegionSize[0] < 1 ||
+    this->RegionSize[1] < 1 || !(this->LinkLatency >= 0.0 && std::isfinite(this->LinkLatency)) ||
+    !(this->BytesPerPixel >= 0.0 && std::isfinite(this->BytesPerPixel)))
+  {
+    vtkErrorMacro("Bandwidth, composite rate and region size must be positive and finite, latency and bytes "
+                  "a pixel finite and not negative.");
     return false;
   }
-  this->Events.clear();
-  this->BytesSent = 0.0;
-  this->NumberOfMessages = 0;
 
   std::vector<Region> regions;
   for (int y = 0; y < height; y += this->RegionSize[1])
@@ -433,4 +455,7 @@ void vtkCompositionNetworkSimulator::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LinkLatency: " << this->LinkLatency << "\n";
   os << indent << "BytesPerPixel: " << this->BytesPerPixel << "\n";
   os << indent << "CompositeRate: " << this->CompositeRate << "\n";
+  os << indent << "FrameTime: " << this->FrameTime << "\n";
+  os << indent << "BytesSent: " << this->BytesSent << "\n";
+  os << indent << "NumberOfMessages: " << this->NumberOfMessages << "\n";
 }

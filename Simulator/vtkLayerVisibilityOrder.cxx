@@ -1,5 +1,6 @@
 #include "vtkLayerVisibilityOrder.h"
 
+#include "vtkDoubleArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkSMPTools.h"
 
@@ -9,9 +10,20 @@ vtkStandardNewMacro(vtkLayerVisibilityOrder);
 
 void vtkLayerVisibilityOrder::SetRegionBoxes(int n, const double* boxes)
 {
-  this->Boxes.assign(boxes, boxes + 6 * static_cast<size_t>(std::max(0, n)));
+  this->Boxes.assign(boxes, boxes + 6 * static_cast<size_t>(std::max(0, boxes ? n : 0)));
   this->Order.clear();
   this->Modified();
+}
+
+void vtkLayerVisibilityOrder::SetRegionBoxes(vtkDoubleArray* boxes)
+{
+  const vtkIdType values = boxes ? boxes->GetNumberOfValues() : 0;
+  if (values % 6 != 0)
+  {
+    vtkErrorMacro("SetRegionBoxes: " << values << " values are not boxes of 6 (xmin, xmax, ymin, ymax, zmin, zmax).");
+    return;
+  }
+  this->SetRegionBoxes(static_cast<int>(values / 6), values ? boxes->GetPointer(0) : nullptr);
 }
 
 namespace
@@ -112,4 +124,10 @@ void vtkLayerVisibilityOrder::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfRegions: " << this->GetNumberOfRegions() << "\n";
+  os << indent << "Order:";
+  for (int r : this->Order)
+  {
+    os << " " << r;
+  }
+  os << "\n";
 }

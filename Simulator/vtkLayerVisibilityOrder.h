@@ -26,6 +26,8 @@
 
 #include <vector>
 
+class vtkDoubleArray;
+
 class TETFLOWSIMULATOR_EXPORT vtkLayerVisibilityOrder : public vtkObject
 {
 public:
@@ -33,8 +35,13 @@ public:
   vtkTypeMacro(vtkLayerVisibilityOrder, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /** The regions: 6 values (xmin, xmax, ymin, ymax, zmin, zmax) each. */
+  /** The regions: 6 values (xmin, xmax, ymin, ymax, zmin, zmax) each, as
+   *  6 * numberOfRegions values (C++; the wrappers cannot know the length
+   *  of the pointer) or in an array of 6 * n values. */
+#ifndef __VTK_WRAP__
   void SetRegionBoxes(int numberOfRegions, const double* boxes);
+#endif
+  void SetRegionBoxes(vtkDoubleArray* boxes);
   int GetNumberOfRegions() { return static_cast<int>(this->Boxes.size() / 6); }
 
   /**

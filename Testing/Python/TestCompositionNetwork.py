@@ -79,3 +79,29 @@ renders = [next(e for e in board if e["kind"] == "render") for board in timeline
 triangles = sum(round(r["end"] * 1e6) for r in renders)
 check(abs(triangles - f.GetNumberOfTriangles()) <= R and all(r["start"] == 0 for r in renders),
       "PixelFlow timing: the boards render %d triangles at 10^6 a second (%d counted)" % (triangles, f.GetNumberOfTriangles()))
+
+# A network the model cannot time (a NaN or infinite bandwidth, a negative
+# latency) is refused: an error, and no timeline left from the frame before
+# (which would pass for this frame's).
+for setting, value in (("SetLinkBandwidth", float("nan")), ("SetLinkBandwidth", float("inf")),
+                       ("SetCompositeRate", float("nan")), ("SetLinkLatency", -1.0),
+                       ("SetBytesPerPixel", float("nan"))):
+    f2 = tetflow.vtkCompositionNetworkImageFilter()
+    f2.SetInputData(tets)
+    f2.SetCamera(cam)
+    f2.SetVolumeProperty(prop)
+    f2.SetSize(64, 64)
+    f2.SetNumberOfRenderers(2)
+    f2.Update()
+    net2 = f2.GetNetwork()
+    before = net2.GetNumberOfMessages()
+    getattr(net2, setting)(value)
+    f2.Modified()
+    errors = []
+    f2.AddObserver("ErrorEvent", lambda obj, event: errors.append(event))
+    net2.AddObserver("ErrorEvent", lambda obj, event: errors.append(event))
+    f2.Update()
+    timeline = json.loads(net2.GetTimelineJSON())
+    check(before > 0 and errors and net2.GetNumberOfMessages() == 0 and net2.GetFrameTime() == 0
+          and timeline["boards"] == [] and timeline["messages"] == 0,
+          "%s(%s): an error, no timeline of the frame before" % (setting, value))

@@ -5,6 +5,7 @@ too), every sampled ray meets the regions in the computed order."""
 
 import numpy as np
 import vtk
+from vtkmodules.util import numpy_support
 
 import tetflow
 from tetflow_testing import check, dataset, tetrahedralize
@@ -46,7 +47,8 @@ for method, label in ((0, "kd-tree"), (1, "slabs")):
             boxes.append(box)
         flat = [v for box in boxes for v in box]
         order = tetflow.vtkLayerVisibilityOrder()
-        order.SetRegionBoxes(R, flat)
+        order.SetRegionBoxes(numpy_support.numpy_to_vtk(np.array(flat, dtype=np.float64), deep=1))
+        check(order.GetNumberOfRegions() == R, "the %d boxes set from an array" % R)
         bad = 0
         cases = 0
         for case in range(40):
@@ -74,3 +76,12 @@ for method, label in ((0, "kd-tree"), (1, "slabs")):
                 if not ok or any(position[a] > position[c] for a, c in zip(seq, seq[1:])):
                     bad += 1
         check(bad == 0, "%s R=%d: %d sampled rays meet the regions in the computed order" % (label, R, cases))
+
+# Boxes come in sixes: an array of another length is refused (an error,
+# the boxes before it kept), never read past its end.
+order = tetflow.vtkLayerVisibilityOrder()
+order.SetRegionBoxes(numpy_support.numpy_to_vtk(np.arange(12, dtype=np.float64), deep=1))
+errors = []
+order.AddObserver("ErrorEvent", lambda obj, event: errors.append(event))
+order.SetRegionBoxes(numpy_support.numpy_to_vtk(np.arange(7, dtype=np.float64), deep=1))
+check(errors and order.GetNumberOfRegions() == 2, "seven values: an error, the two boxes before kept")
