@@ -9,6 +9,7 @@ set(classes
 
 # Internal helpers (not wrapped, not installed).
 set(private_headers
+  tetflowCellTypeFacts.h
   tetflowTextParser.h)
 
 vtk_module_add_module(TetFlow::Filters

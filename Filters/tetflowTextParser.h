@@ -13,6 +13,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <sys/stat.h>
 #include <system_error>
 #include <utility>
 #include <vector>
@@ -47,6 +48,14 @@ public:
     if (vtksys::SystemTools::FileIsDirectory(fileName))
     {
       error = "is a directory, not a file";
+      return false;
+    }
+    // (A FIFO or a device would block the open or the read: only regular
+    // files are read.)
+    struct stat status;
+    if (::stat(fileName.c_str(), &status) != 0 || !S_ISREG(status.st_mode))
+    {
+      error = "not a regular file";
       return false;
     }
     std::FILE* fp = vtksys::SystemTools::Fopen(fileName, "rb");

@@ -12,7 +12,10 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <numeric>
 #include <utility>
 #include <vector>
 
@@ -43,18 +46,31 @@ int vtkCGALDelaunayTetrahedralizer::RequestData(
     vtkErrorMacro("A Delaunay tetrahedralization needs at least 4 points, not " << n << ".");
     return 0;
   }
-  std::vector<std::pair<Kernel::Point_3, vtkIdType>> points;
-  points.reserve(n);
+  std::vector<std::array<double, 3>> xyz(n);
   for (vtkIdType i = 0; i < n; ++i)
   {
-    double x[3];
+    double* x = xyz[i].data();
     input->GetPoint(i, x);
     if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
     {
       vtkErrorMacro("Point " << i << " has a non-finite coordinate.");
       return 0;
     }
-    points.emplace_back(Kernel::Point_3(x[0], x[1], x[2]), i);
+  }
+  // Duplicates are left out here, the first of each kept: CGAL would keep
+  // whichever its spatial sort meets first.
+  std::vector<vtkIdType> byPosition(n);
+  std::iota(byPosition.begin(), byPosition.end(), 0);
+  std::stable_sort(byPosition.begin(), byPosition.end(), [&](vtkIdType a, vtkIdType b) { return xyz[a] < xyz[b]; });
+  std::vector<std::pair<Kernel::Point_3, vtkIdType>> points;
+  points.reserve(n);
+  for (vtkIdType k = 0; k < n; ++k)
+  {
+    const vtkIdType i = byPosition[k];
+    if (k == 0 || xyz[i] != xyz[byPosition[k - 1]])
+    {
+      points.emplace_back(Kernel::Point_3(xyz[i][0], xyz[i][1], xyz[i][2]), i);
+    }
   }
   Delaunay delaunay(points.begin(), points.end());
   if (delaunay.dimension() < 3)

@@ -12,6 +12,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdint>
 #include <vector>
 
 vtkStandardNewMacro(vtkDelaunayCheck);
@@ -73,15 +75,30 @@ vtkIdType vtkDelaunayCheck::CountViolations(const double* points, const int32_t*
 bool vtkDelaunayCheck::Check(vtkDataSet* mesh)
 {
   this->NumberOfInteriorFaces = this->NumberOfViolations = this->NumberOfCosphericalFaces = 0;
+  this->Checked = false;
   if (!mesh)
   {
     vtkErrorMacro("No mesh.");
     return false;
   }
-  std::vector<double> points(3 * mesh->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  // (The predicates need finite points, and the tetrahedra four ids each
+  // among them; the arrays below are 32-bit.)
+  const vtkIdType np = mesh->GetNumberOfPoints();
+  if (np > INT32_MAX || mesh->GetNumberOfCells() > INT32_MAX / 4)
+  {
+    vtkErrorMacro("The mesh is too large to check (" << np << " points, " << mesh->GetNumberOfCells()
+                                                     << " cells).");
+    return false;
+  }
+  std::vector<double> points(3 * np);
+  for (vtkIdType i = 0; i < np; ++i)
   {
     mesh->GetPoint(i, &points[3 * i]);
+    if (!std::isfinite(points[3 * i]) || !std::isfinite(points[3 * i + 1]) || !std::isfinite(points[3 * i + 2]))
+    {
+      vtkErrorMacro("Point " << i << " is not finite.");
+      return false;
+    }
   }
   std::vector<int32_t> tets;
   vtkNew<vtkIdList> ids;
@@ -90,9 +107,20 @@ bool vtkDelaunayCheck::Check(vtkDataSet* mesh)
     if (mesh->GetCellType(c) == VTK_TETRA)
     {
       mesh->GetCellPoints(c, ids);
+      if (ids->GetNumberOfIds() != 4)
+      {
+        vtkErrorMacro("Cell " << c << " is a tetrahedron with " << ids->GetNumberOfIds() << " points.");
+        return false;
+      }
       for (int k = 0; k < 4; ++k)
       {
-        tets.push_back(static_cast<int32_t>(ids->GetId(k)));
+        const vtkIdType id = ids->GetId(k);
+        if (id < 0 || id >= np)
+        {
+          vtkErrorMacro("Cell " << c << " references point " << id << ", but the mesh has " << np << " points.");
+          return false;
+        }
+        tets.push_back(static_cast<int32_t>(id));
       }
     }
   }
@@ -127,6 +155,7 @@ bool vtkDelaunayCheck::Check(vtkDataSet* mesh)
   }
   this->NumberOfViolations = CountViolations(points.data(), tets.data(), n, neighbors.data(),
     this->NumberOfCosphericalFaces, this->NumberOfInteriorFaces);
+  this->Checked = true;
   return true;
 }
 
@@ -136,4 +165,5 @@ void vtkDelaunayCheck::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfInteriorFaces: " << this->NumberOfInteriorFaces << "\n";
   os << indent << "NumberOfViolations: " << this->NumberOfViolations << "\n";
   os << indent << "NumberOfCosphericalFaces: " << this->NumberOfCosphericalFaces << "\n";
+  os << indent << "Checked: " << this->Checked << "\n";
 }

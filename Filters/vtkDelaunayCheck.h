@@ -30,13 +30,14 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /** Checks the tetrahedra of a dataset (other cells are ignored); false
-   *  if it has none.  Results in the Get methods. */
+   *  (with an error) if it has none or they are malformed.  Results in the
+   *  Get methods; IsDelaunay() is false until a Check succeeds. */
   bool Check(vtkDataSet* mesh);
 
   vtkGetMacro(NumberOfInteriorFaces, vtkIdType);
   vtkGetMacro(NumberOfViolations, vtkIdType);
   vtkGetMacro(NumberOfCosphericalFaces, vtkIdType);
-  bool IsDelaunay() { return this->NumberOfViolations == 0 && this->NumberOfCosphericalFaces == 0; }
+  bool IsDelaunay() { return this->Checked && this->NumberOfViolations == 0 && this->NumberOfCosphericalFaces == 0; }
 
   /**
    * The check on flat arrays: points (3 doubles each), tetrahedra (4 ids
@@ -54,6 +55,7 @@ protected:
   vtkIdType NumberOfInteriorFaces = 0;
   vtkIdType NumberOfViolations = 0;
   vtkIdType NumberOfCosphericalFaces = 0;
+  bool Checked = false;  // the last Check succeeded
 
 private:
   vtkDelaunayCheck(const vtkDelaunayCheck&) = delete;

@@ -1,4 +1,5 @@
 #include "vtkObjectSpacePartitioner.h"
+#include "tetflowCellTypeFacts.h"
 
 #include "vtkCell.h"
 #include "vtkCellArray.h"
@@ -223,6 +224,8 @@ int vtkObjectSpacePartitioner::RequestData(
   {
     vtkNew<vtkGenericCell> cell;
     vtkNew<vtkIdList> ids;
+    tetflow::CellTypeFacts types;
+    const vtkIdType points = input->GetNumberOfPoints();
     for (vtkIdType c = 0; c < n; ++c)
     {
       input->GetCellPoints(c, ids);
@@ -232,11 +235,32 @@ int vtkObjectSpacePartitioner::RequestData(
       b[1] = b[3] = b[5] = -VTK_DOUBLE_MAX;
       m[0] = m[1] = m[2] = 0.0;
       const vtkIdType np = ids->GetNumberOfIds();
+      // Every cell is checked before it is read: a region's cells are
+      // those whose boxes meet it, and a box of NaN meets none (the cell
+      // would be in no block) while an infinite one stretches the splits.
+      const int type = input->GetCellType(c);
+      if (np == 0 || (types.Points(type) > 0 && np != types.Points(type)))
+      {
+        vtkErrorMacro("Cell " << c << " has " << np << " points, which its type does not allow.");
+        return 0;
+      }
       double p[8][3];
       for (vtkIdType k = 0; k < np; ++k)
       {
+        const vtkIdType id = ids->GetId(k);
+        if (id < 0 || id >= points)
+        {
+          vtkErrorMacro("Cell " << c << " references point " << id << ", but the input has " << points
+                                << " points.");
+          return 0;
+        }
         double x[3];
-        input->GetPoint(ids->GetId(k), x);
+        input->GetPoint(id, x);
+        if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+        {
+          vtkErrorMacro("Cell " << c << " has a point that is not finite (point " << id << ").");
+          return 0;
+        }
         if (k < 8)
         {
           std::copy(x, x + 3, p[k]);

@@ -22,6 +22,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <iomanip>
 #include <map>
 #include <sstream>
 
@@ -57,6 +58,18 @@ int vtkTetGenTetrahedralizer::RequestData(
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  // (Written so that NaN fails too.  TetGen's refinement does not end for
+  // a radius-edge bound of 1 or less.)
+  if (!(this->RadiusEdgeRatio == 0.0 || (this->RadiusEdgeRatio > 1.0 && std::isfinite(this->RadiusEdgeRatio))))
+  {
+    vtkErrorMacro("RadiusEdgeRatio must be 0 (no quality bound) or above 1, not " << this->RadiusEdgeRatio << ".");
+    return 0;
+  }
+  if (!(this->MaximumVolume >= 0.0 && std::isfinite(this->MaximumVolume)))
+  {
+    vtkErrorMacro("MaximumVolume must be 0 (no bound) or positive, not " << this->MaximumVolume << ".");
+    return 0;
+  }
   if (!input || input->GetNumberOfPoints() < 4 || input->GetNumberOfPolys() < 4)
   {
     vtkErrorMacro("A closed surface needs at least 4 points and 4 triangles.");
@@ -153,7 +166,25 @@ int vtkTetGenTetrahedralizer::RequestData(
     std::copy(this->Regions.begin(), this->Regions.end(), in.regionlist);
   }
 
+  // A surface that intersects itself makes TetGen 1.5 free its memory and
+  // then throw, and the unwinding frees it again: a crash, not an exception
+  // to catch.  TetGen's own check (-d) finds such faces and returns.
+  {
+    tetgenio intersecting;
+    std::string check = "pzdQ";
+    tetrahedralize(&check[0], &in, &intersecting);
+    if (intersecting.numberoftrifaces > 0)
+    {
+      vtkErrorMacro("The surface intersects itself (" << intersecting.numberoftrifaces
+                                                      << " of its triangles cross others).");
+      return 0;
+    }
+  }
+
+  // (Fixed notation at full precision: TetGen reads the numbers glued to
+  // the switch letters.)
   std::ostringstream switches;
+  switches << std::fixed << std::setprecision(17);
   switches << "pzQ";  // PLC, zero-based, quiet
   if (this->RadiusEdgeRatio > 0.0)
   {

@@ -1,8 +1,10 @@
 #include "vtkTetrahedralMeshPreprocessor.h"
+#include "tetflowCellTypeFacts.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
+#include "vtkCellTypes.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetTriangleFilter.h"
 #include "vtkFloatArray.h"
@@ -138,6 +140,8 @@ int vtkTetrahedralMeshPreprocessor::RequestData(
     return 0;
   }
 
+  tetflow::CellTypeFacts types;
+
   // Connectivity that points outside the points is garbage: refuse it
   // before anything dereferences it.
   if (auto* grid = vtkUnstructuredGrid::SafeDownCast(input))
@@ -162,13 +166,27 @@ int vtkTetrahedralMeshPreprocessor::RequestData(
                                                 << ", but the input has " << np << " points.");
       return 0;
     }
+    // A cell with fewer points than its type has would be read past its
+    // end (into the next cell's ids, or out of the array).
+    for (vtkIdType c = 0; c < cellArray->GetNumberOfCells(); ++c)
+    {
+      const int type = grid->GetCellType(c);
+      const vtkIdType size = cellArray->GetCellSize(c);
+      if (types.Points(type) > 0 && size != types.Points(type))
+      {
+        vtkErrorMacro("Cell " << c << " (a " << vtkCellTypes::GetClassNameFromTypeId(type) << ") has " << size
+                              << " points, not " << types.Points(type) << ".");
+        return 0;
+      }
+    }
   }
 
-  // Count the cells that cannot contribute volume.
+  // Count the cells that cannot contribute volume (by their types: a
+  // vtkPolyData's connectivity is not checked above).
   for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
   {
-    if (input->GetCellType(c) == VTK_EMPTY_CELL ||
-      (input->GetCellType(c) != VTK_TETRA && input->GetCell(c)->GetCellDimension() != 3))
+    const int type = input->GetCellType(c);
+    if (type == VTK_EMPTY_CELL || types.Dimension(type) != 3)
     {
       ++this->NumberOfIgnoredCells;
     }

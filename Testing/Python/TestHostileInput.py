@@ -148,6 +148,60 @@ for label, cells in (("index past the points", np.vstack([C[:10], [[0, 1, 2, len
     pre, errors = preprocess(grid_of(P, cells, S))
     check(errors and pre.GetOutput().GetNumberOfCells() == 0, "%s: a clear error" % label)
 
+# Cells whose point count does not match their type (a tetrahedron with 2,
+# 3 or 5 ids) would be read past their ends (a crash, or the next cell's
+# ids taken): a clear error.  The same for a vtkPolyData whose triangles
+# point nowhere (it has no 3D cell; its cells are not read for that).
+def cells_of(points, cells):
+    g = vtk.vtkUnstructuredGrid()
+    p = vtk.vtkPoints()
+    for x in points:
+        p.InsertNextPoint(*x)
+    g.SetPoints(p)
+    for ids in cells:
+        g.InsertNextCell(vtk.VTK_TETRA, len(ids), ids)
+    s = ns.numpy_to_vtk(np.arange(len(points), dtype=np.float32), deep=1)
+    s.SetName("s")
+    g.GetPointData().SetScalars(s)
+    return g
+
+
+five = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1)]
+for label, cells in (("a tetrahedron of 3 ids before a good one", [[0, 1, 2], [1, 2, 3, 4]]),
+                     ("a tetrahedron of 2 ids last", [[1, 2, 3, 4], [0, 1]]),
+                     ("a tetrahedron of 5 ids", [[0, 1, 2, 3, 4]])):
+    pre, errors = preprocess(cells_of(five, cells))
+    check(errors and pre.GetOutput().GetNumberOfCells() == 0, "%s: a clear error" % label)
+poly = vtk.vtkPolyData()
+pp = vtk.vtkPoints()
+for x in five[:3]:
+    pp.InsertNextPoint(*x)
+poly.SetPoints(pp)
+tris = vtk.vtkCellArray()
+tris.InsertNextCell(3, [0, 1, 400000000])
+poly.SetPolys(tris)
+sp = ns.numpy_to_vtk(np.arange(3, dtype=np.float32), deep=1)
+sp.SetName("s")
+poly.GetPointData().SetScalars(sp)
+pre, errors = preprocess(poly)
+check(errors and pre.GetOutput().GetNumberOfCells() == 0, "a vtkPolyData whose triangle points nowhere: a clear error")
+
+# The board partition checks its input itself (it is public): a point id
+# out of range, a NaN or an infinite coordinate is an error, not a crash,
+# a cell in no region, or regions stretched to infinity.
+for label, points, cells in (("a point id out of range", five, [[0, 1, 2, 3], [1, 2, 3, 40000000]]),
+                             ("a NaN coordinate", five[:4] + [(math.nan, 1, 1)], [[0, 1, 2, 3], [1, 2, 3, 4]]),
+                             ("an infinite coordinate", five[:4] + [(math.inf, 1, 1)], [[0, 1, 2, 3], [1, 2, 3, 4]])):
+    for regions in (1, 2):
+        part = tetflow.vtkObjectSpacePartitioner()
+        part.SetInputData(cells_of(points, cells))
+        part.SetNumberOfRegions(regions)
+        errors = []
+        part.AddObserver(vtk.vtkCommand.ErrorEvent, lambda o, e: errors.append(e))
+        part.Update()
+        check(errors and part.GetOutput().GetNumberOfBlocks() == 0,
+              "partition into %d region(s), %s: a clear error" % (regions, label))
+
 # Disconnected pieces: two copies apart; against the brute force.
 two = grid_of(np.vstack([P, P + [1.5, 0.0, 0.2]]), np.vstack([C, C + len(P)]), np.concatenate([S, S]))
 cam = view_camera(two, 25, 15)

@@ -106,6 +106,28 @@ tri.SetInputConnection(cross.GetOutputPort())
 tri.Update()
 bad.SetInputData(tri.GetOutput())
 check(fails(bad), "TetGen: intersecting surfaces are an error")
+# Two overlapping spheres: TetGen 1.5 frees its memory and throws, and the
+# unwinding crashed the process; TetGen's own check finds them first.
+spheres = vtk.vtkAppendPolyData()
+for centre in (0.0, 0.3):
+    ball = vtk.vtkSphereSource()
+    ball.SetThetaResolution(8)
+    ball.SetPhiResolution(8)
+    ball.SetCenter(centre, 0.0, 0.0)
+    spheres.AddInputConnection(ball.GetOutputPort())
+spheres.Update()
+bad.SetInputData(spheres.GetOutput())
+check(fails(bad), "TetGen: overlapping spheres are an error, not a crash")
+# Parameters TetGen cannot take: a radius-edge bound of 1 or less (its
+# refinement does not end), NaN (which printed as 'qnan', two more
+# switches), a negative or NaN volume bound.
+for setter, value in (("SetRadiusEdgeRatio", 0.5), ("SetRadiusEdgeRatio", 1.0), ("SetRadiusEdgeRatio", math.nan),
+                      ("SetRadiusEdgeRatio", -2.0), ("SetMaximumVolume", math.nan),
+                      ("SetMaximumVolume", -1.0), ("SetMaximumVolume", math.inf)):
+    param = tetflow.vtkTetGenTetrahedralizer()
+    param.SetInputData(surface)
+    getattr(param, setter)(value)
+    check(fails(param), "TetGen: %s(%g) is an error" % (setter, value))
 
 # CGAL: random points.
 rng = np.random.default_rng(3)
@@ -165,6 +187,19 @@ flat.SetPoints(fp)
 bad.SetInputData(flat)
 check(fails(bad), "CGAL: coplanar points are an error")
 
+# Duplicate points: every tetrahedron uses the first copy (the documented
+# rule), not whichever CGAL's spatial sort met first.
+dup = vtk.vtkPolyData()
+dp = vtk.vtkPoints()
+dp.SetData(ns.numpy_to_vtk(np.vstack([X[:200], X[:100]]), deep=1))
+dup.SetPoints(dp)
+dupd = tetflow.vtkCGALDelaunayTetrahedralizer()
+dupd.SetInputData(dup)
+dupd.Update()
+used = ns.vtk_to_numpy(dupd.GetOutput().GetCells().GetConnectivityArray())
+check(dupd.GetOutput().GetNumberOfCells() > 0 and used.max() < 200 and len(np.unique(used)) == 200,
+      "CGAL: duplicate points, every tetrahedron uses the first copy")
+
 # The exact Delaunay check: zero on CGAL's mesh, many on the hex-derived NASA grids.
 from tetflow_testing import dataset, tetrahedralize  # noqa: E402
 checker = tetflow.vtkDelaunayCheck()
@@ -175,3 +210,26 @@ for name in ("bluntfin", "comb"):
     check(checker.GetNumberOfViolations() + checker.GetNumberOfCosphericalFaces() > 1000 and not checker.IsDelaunay(),
           "Delaunay check: %s has %d violations and %d cospherical faces" % (
               name, checker.GetNumberOfViolations(), checker.GetNumberOfCosphericalFaces()))
+# Its input checked: a point id out of range, a tetrahedron of two ids, a
+# NaN point (the predicates would read past the points, stale ids, or
+# compare NaN): an error, not a crash or an answer.
+def tets_of(points, cells):
+    g = vtk.vtkUnstructuredGrid()
+    p = vtk.vtkPoints()
+    for x in points:
+        p.InsertNextPoint(*x)
+    g.SetPoints(p)
+    for ids in cells:
+        g.InsertNextCell(vtk.VTK_TETRA, len(ids), ids)
+    return g
+
+
+five = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1)]
+for label, points, cells in (("a point id out of range", five, [[0, 1, 2, 3], [1, 2, 3, 50000000]]),
+                             ("a tetrahedron of two ids", five, [[0, 1, 2, 3], [1, 2]]),
+                             ("a NaN point", five[:4] + [(math.nan, 0, 0)], [[0, 1, 2, 3], [1, 2, 3, 4]])):
+    checker = tetflow.vtkDelaunayCheck()
+    errors = []
+    checker.AddObserver(vtk.vtkCommand.ErrorEvent, lambda o, e: errors.append(e))
+    check(not checker.Check(tets_of(points, cells)) and errors and not checker.IsDelaunay(),
+          "Delaunay check, %s: an error" % label)

@@ -13,6 +13,7 @@ $TETFLOW_DATA, else ../../../shared/data relative to this script.
 import math
 import os
 import random
+import signal
 import struct
 import sys
 import tempfile
@@ -232,6 +233,15 @@ def test_off_errors(tmp):
     expect_error(OFF, None, "FileName")
     expect_error(OFF, os.path.join(tmp, "does-not-exist.off"), "does-not-exist.off")
     expect_error(OFF, tmp, "directory")
+    # A FIFO would block the open for ever: refused as not a regular file,
+    # by both readers (which share the parser).  (SIGALRM's default action
+    # ends the process: a hang fails the test rather than stalling it.)
+    for reader_class, name, opened in ((OFF, "pipe.off", "pipe.off"),
+                                       (tetflow.vtkTetGenMeshReader, "pipe.node", "pipe")):
+        os.mkfifo(os.path.join(tmp, name))
+        signal.alarm(30)
+        expect_error(reader_class, os.path.join(tmp, opened), "not a regular file")
+        signal.alarm(0)
     case("empty.off", "", "empty")
     case("comments.off", "# nothing\n\n   \n# here\n", "empty")
     case("header-only.off", "6\n", "end of file", "line 2")
