@@ -483,4 +483,10 @@ void vtkObjectSpacePartitioner::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CostModel: " << (this->CostModel == COST_CELLS ? "cells" : "area") << "\n";
   os << indent << "LoadBalance: " << this->LoadBalance << "\n";
   os << indent << "ReplicationFactor: " << this->ReplicationFactor << "\n";
+  os << indent << "RegionBoxes: " << this->Boxes.size() / 6 << "\n";
+  for (size_t r = 0; r + 6 <= this->Boxes.size(); r += 6)
+  {
+    os << indent.GetNextIndent() << "(" << this->Boxes[r] << ", " << this->Boxes[r + 1] << ") (" << this->Boxes[r + 2]
+       << ", " << this->Boxes[r + 3] << ") (" << this->Boxes[r + 4] << ", " << this->Boxes[r + 5] << ")\n";
+  }
 }
