@@ -15,7 +15,10 @@
 #include <ImfStringAttribute.h>
 #include <half.h>
 
+#include <atomic>
 #include <cstdio>
+#include <string>
+#include <sys/stat.h>
 #include <unistd.h>
 
 vtkStandardNewMacro(vtkMultiPartEXRWriter);
@@ -94,7 +97,16 @@ bool vtkMultiPartEXRWriter::Write()
     }
   }
 
-  const std::string tmp = this->FileName + ".tmp-" + std::to_string(getpid());
+  // Written under a temporary name beside the file and renamed when whole
+  // (unique in the process too: two writers of one name do not share it),
+  // except an existing file that is not a regular one (/dev/null, a FIFO),
+  // written in place: a rename would replace it.
+  struct stat status;
+  const bool inPlace = ::stat(this->FileName.c_str(), &status) == 0 && !S_ISREG(status.st_mode);
+  static std::atomic<unsigned> serial{ 0 };
+  const std::string tmp = inPlace
+    ? this->FileName
+    : this->FileName + ".tmp-" + std::to_string(getpid()) + "-" + std::to_string(serial++);
   try
   {
     std::vector<Imf::Header> headers;
@@ -133,11 +145,14 @@ bool vtkMultiPartEXRWriter::Write()
   }
   catch (const std::exception& e)
   {
-    std::remove(tmp.c_str());
+    if (!inPlace)
+    {
+      std::remove(tmp.c_str());
+    }
     vtkErrorMacro("Cannot write '" << this->FileName << "': " << e.what());
     return false;
   }
-  if (std::rename(tmp.c_str(), this->FileName.c_str()) != 0)
+  if (!inPlace && std::rename(tmp.c_str(), this->FileName.c_str()) != 0)
   {
     std::remove(tmp.c_str());
     vtkErrorMacro("Cannot write '" << this->FileName << "' (rename failed).");

@@ -4,6 +4,7 @@ file; good input writes a PNG and a JSON report."""
 
 import json
 import os
+import stat
 import subprocess
 import sys
 import tempfile
@@ -100,6 +101,22 @@ with tempfile.TemporaryDirectory() as tmp:
     bad("an output in a directory that cannot hold files", "render", spx, "-o", "/proc/tetflow.png",
         "--size", "32x32", says="/proc/tetflow.png")
     os.rmdir(os.path.join(tmp, "adir"))
+
+    # An output that exists and is no regular file (a FIFO here; /dev/null,
+    # a terminal) is written in place: a rename would have replaced it.
+    import threading
+    fifo = os.path.join(tmp, "report.fifo")
+    os.mkfifo(fifo)
+    received = []
+    reader = threading.Thread(target=lambda: received.append(open(fifo).read()))
+    reader.start()
+    rc, so, se = tetflow("render", spx, "-o", out, "--size", "32x32", "--report", fifo)
+    reader.join(60)
+    check(rc == 0 and received and json.loads(received[0])["tetrahedra"] == 12936
+          and stat.S_ISFIFO(os.stat(fifo).st_mode),
+          "a FIFO as the report: written through, still a FIFO (%s)" % se.strip())
+    os.unlink(fifo)
+    os.unlink(out)
 
     # All or none: OutputFiles renames its outputs only when the whole block
     # succeeds, and removes every temporary file otherwise.

@@ -3,6 +3,7 @@
 import contextlib
 import os
 import re
+import stat
 import sys
 import tempfile
 
@@ -194,7 +195,8 @@ class OutputFiles:
     """A command's output files, all or none: each is written under a
     temporary name beside it (temporary(path)) and renamed into place when
     the block ends without an error, one after another; an error removes
-    them all, so that a failure leaves no output, and none half-written."""
+    them all, so that a failure leaves no output, and none half-written.
+    (A device or FIFO named as an output is written directly.)"""
 
     def __init__(self):
         self._pending = []
@@ -203,6 +205,10 @@ class OutputFiles:
         return self
 
     def temporary(self, path):
+        # An existing file that is not a regular one (/dev/null, a FIFO, a
+        # terminal) is written in place: renamed over, it would be replaced.
+        if os.path.exists(path) and not stat.S_ISREG(os.stat(path).st_mode):
+            return path
         tmp = atomic_output(path)
         self._pending.append((tmp, path))
         return tmp
