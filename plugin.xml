@@ -70,12 +70,13 @@
         <ProxyGroupDomain name="groups">
           <Group name="piecewise_functions"/>
         </ProxyGroupDomain>
-        <Documentation>The opacity map (ParaView's, e.g. GetOpacityTransferFunction('Scalar')).</Documentation>
+        <Documentation>The opacity map (ParaView's, e.g. GetOpacityTransferFunction('Scalar')). Without both maps,
+        a grey ramp with opacity rising from 0 to 1 over the scalars' range (serial runs only).</Documentation>
       </ProxyProperty>
       <DoubleVectorProperty name="ScalarOpacityUnitDistance" command="SetScalarOpacityUnitDistance"
                             number_of_elements="1" default_values="1.0">
-        <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Attenuation = opacity / unit distance (vtkUnstructuredGridLinearRayIntegrator's).</Documentation>
+        <DoubleRangeDomain name="range" min="1e-12"/>
+        <Documentation>Attenuation = opacity / unit distance (vtkUnstructuredGridLinearRayIntegrator's); positive.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Size" command="SetSize" number_of_elements="2" default_values="512 512">
         <IntRangeDomain name="range" min="1 1" max="16384 16384"/>
@@ -133,6 +134,11 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="CameraParallelScale" command="SetCameraParallelScale" number_of_elements="1"
                             default_values="1"/>
+      <IntVectorProperty name="FitCamera" command="SetFitCamera" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Fit the camera to the data (as Reset Camera does), keeping its direction: on by default, so
+        that applying the filter shows the data; off to use the camera vectors as given.</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="TetFlow"/>
       </Hints>
@@ -189,11 +195,13 @@
       </InputProperty>
       <DoubleVectorProperty name="MaximumVolume" command="SetMaximumVolume" number_of_elements="1"
                             default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Largest tetrahedron volume; 0 for none.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="RadiusEdgeRatio" command="SetRadiusEdgeRatio" number_of_elements="1"
                             default_values="2">
-        <Documentation>Largest radius-edge ratio (quality); 0 for no quality refinement.</Documentation>
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Largest radius-edge ratio (quality), above 1 (TetGen's refinement does not end at 1 or less); 0 for no quality refinement.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="PreserveSurface" command="SetPreserveSurface" number_of_elements="1"
                          default_values="0">

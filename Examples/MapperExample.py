@@ -4,6 +4,9 @@ and VTK's own vtkProjectedTetrahedraMapper on the same scene for comparison.
 
     /usr/bin/python3 Examples/MapperExample.py ../shared/data/vtkdata_small/post.vtk out.png
     (writes out_tetflow.png and out_vtk.png)
+
+It opens a render window: without an X display, run it under
+    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" /usr/bin/python3 Examples/MapperExample.py ...
 """
 import math
 import sys

@@ -25,7 +25,8 @@ parser.add_argument("input")
 parser.add_argument("output")
 parser.add_argument("--plugin", default=os.environ.get("TETFLOW_PARAVIEW_PLUGIN"),
                     help="TetFlow.so (default: $TETFLOW_PARAVIEW_PLUGIN, or already loaded from PV_PLUGIN_PATH)")
-parser.add_argument("--topology", type=int, default=0, help="0 sequential send .. 4 direct send")
+parser.add_argument("--topology", type=int, default=0, choices=range(5),
+                    help="0 sequential send, 1 linear chain, 2 binary tree, 3 binary swap, 4 direct send")
 parser.add_argument("--size", type=int, nargs=2, default=[400, 300])
 parser.add_argument("--save-raw", action="store_true")
 args = parser.parse_args()
@@ -68,6 +69,7 @@ render.Size = view["size"]
 render.CameraPosition = view["position"]
 render.CameraFocalPoint = view["focal"]
 render.CameraViewUp = view["up"]
+render.FitCamera = 0  # (the view above, exactly: the tests compare it with VTK's)
 render.Topology = args.topology
 render.UpdatePipeline()
 

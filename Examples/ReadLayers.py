@@ -6,7 +6,10 @@ and compares the result with the stored composite.
     /usr/bin/python3 Examples/ReadLayers.py layers.exr [sheet.png]
 
 With a second argument, writes the layers and the composite side by side
-(over black) to a PNG.
+(over black) to a PNG.  Exit status 0 if the two agree: to 1e-5 in float;
+in half floats (--layers-half) to (R + 1) 2^-11 for R boards, since each of
+the R layers and the composite is rounded to 11 bits (half an ulp, 2^-12,
+of values up to 1) and the compositing weights are below 1.
 """
 import sys
 
@@ -21,6 +24,7 @@ reader.SetFileName(sys.argv[1])
 if not reader.ReadInformation():
     sys.exit(2)
 parts = {}
+half = any(reader.GetPartHalfFloat(i) for i in range(reader.GetNumberOfParts()))
 for i in range(reader.GetNumberOfParts()):
     image = vtk.vtkImageData()
     reader.GetPart(i, image)
@@ -35,7 +39,9 @@ acc = np.zeros_like(composite, dtype=np.float64)
 for board in order:
     acc += (1.0 - acc[..., 3:4]) * parts["board %d" % board]
 difference = float(np.abs(acc - composite).max())
-print("composited again in the order %s: max difference %.2e" % (order, difference))
+bound = (len(order) + 1) * 2.0 ** -11 if half else 1e-5
+print("composited again in the order %s: max difference %.2e (bound %.1e, %s floats)"
+      % (order, difference, bound, "half" if half else "32-bit"))
 if len(sys.argv) > 2:
     tiles = [parts["board %d" % r] for r in range(len(order))] + [composite]
     sheet = np.concatenate(tiles, axis=1)
@@ -47,4 +53,4 @@ if len(sys.argv) > 2:
     writer.SetFileName(sys.argv[2])
     writer.SetInputData(out)
     writer.Write()
-sys.exit(0 if difference <= 1e-5 else 1)
+sys.exit(0 if difference <= bound else 1)

@@ -6,6 +6,9 @@ composites with the depth buffer the surfaces left.
 
     /usr/bin/python3 Examples/SurfacesAndVolume.py [out.png] [--renderers N] [--scale S]
                                                    [--only surfaces|volume]
+
+It opens a render window: without an X display, run it under
+    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" /usr/bin/python3 Examples/SurfacesAndVolume.py ...
 """
 import argparse
 import math

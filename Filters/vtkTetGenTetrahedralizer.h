@@ -37,14 +37,16 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /** Maximum tetrahedron volume; <= 0 for none (default). */
+  /** Maximum tetrahedron volume; 0 for none (default).  Negative or not
+   *  finite: an error. */
   vtkSetMacro(MaximumVolume, double);
   vtkGetMacro(MaximumVolume, double);
   ///@}
 
   ///@{
-  /** Maximum radius-edge ratio (quality); <= 0 for no quality refinement.
-   *  Default 2.0 (TetGen's own default for 'q'). */
+  /** Maximum radius-edge ratio (quality), above 1 (TetGen's refinement
+   *  does not end at 1 or less); 0 for no quality refinement.  Default 2.0
+   *  (TetGen's own default for 'q').  Anything else: an error. */
   vtkSetMacro(RadiusEdgeRatio, double);
   vtkGetMacro(RadiusEdgeRatio, double);
   ///@}

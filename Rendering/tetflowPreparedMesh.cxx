@@ -125,6 +125,16 @@ bool PreparedMesh::Build(vtkDataSet* input, vtkDataArray* scalars, std::string& 
     int32_t v[4];
     for (int k = 0; k < 4; ++k)
     {
+      // (The sorts build this straight from their input, with no
+      // preprocessor in front to have checked it.)
+      if (pts[k] < 0 || pts[k] >= np)
+      {
+        error = "cell " + std::to_string(c) + " references point " + std::to_string(pts[k]) + ", but there are " +
+          std::to_string(np) + " points";
+        this->Tets.clear();
+        this->CellIds.clear();
+        return false;
+      }
       v[k] = static_cast<int32_t>(pts[k]);
     }
     // Positive orientation: (p1-p0) . ((p2-p0) x (p3-p0)) > 0.

@@ -9,6 +9,7 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkLayerVisibilityOrder.h"
+#include "vtkMatrix4x4.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkObjectSpacePartitioner.h"
@@ -22,6 +23,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <new>
 
 namespace tetflow
 {
@@ -158,7 +161,106 @@ int VolumeRenderEngine::SortFor(const PreparedMesh& mesh, std::string& reason) c
   return violations == 0 ? 1 : 2;
 }
 
+std::string VolumeRenderEngine::CheckView(
+  vtkVolumeProperty* property, vtkCamera* camera, vtkMatrix4x4* modelToWorld, bool checkClipping)
+{
+  // (Each test written so that NaN fails it.)
+  auto finite3 = [](const double* v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); };
+  if (!camera)
+  {
+    return "no camera";
+  }
+  const double* position = camera->GetPosition();
+  const double* focal = camera->GetFocalPoint();
+  if (!finite3(position) || !finite3(focal) || !finite3(camera->GetViewUp()))
+  {
+    return "the camera's position, focal point or view up is not finite";
+  }
+  if (position[0] == focal[0] && position[1] == focal[1] && position[2] == focal[2])
+  {
+    return "the camera's position is its focal point (no view direction)";
+  }
+  if (camera->GetParallelProjection() ? !(camera->GetParallelScale() > 0.0 && std::isfinite(camera->GetParallelScale()))
+                                      : !(camera->GetViewAngle() > 0.0 && camera->GetViewAngle() < 180.0))
+  {
+    return camera->GetParallelProjection() ? "the camera's parallel scale must be positive and finite"
+                                           : "the camera's view angle must be between 0 and 180 degrees";
+  }
+  const double* range = camera->GetClippingRange();
+  if (checkClipping && !(std::isfinite(range[0]) && std::isfinite(range[1]) && range[0] < range[1]))
+  {
+    return "the camera's clipping range must be finite, near before far";
+  }
+  if (modelToWorld)
+  {
+    for (int k = 0; k < 16; ++k)
+    {
+      if (!std::isfinite(modelToWorld->GetElement(k / 4, k % 4)))
+      {
+        return "the model matrix is not finite";
+      }
+    }
+    if (!(std::fabs(modelToWorld->Determinant()) > 0.0))
+    {
+      return "the model matrix is singular";
+    }
+  }
+  if (!property)
+  {
+    return "no volume property";
+  }
+  const double unit = property->GetScalarOpacityUnitDistance(0);
+  if (!(unit > 0.0 && std::isfinite(unit)))
+  {
+    return "the volume property's ScalarOpacityUnitDistance must be positive and finite, not " + std::to_string(unit);
+  }
+  vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
+  for (int i = 0; opacity && i < opacity->GetSize(); ++i)
+  {
+    double node[4];
+    opacity->GetNodeValue(i, node);
+    if (!std::isfinite(node[0]) || !std::isfinite(node[1]))
+    {
+      return "the scalar opacity function has a node that is not finite";
+    }
+  }
+  vtkColorTransferFunction* colour =
+    property->GetColorChannels(0) == 3 ? property->GetRGBTransferFunction(0) : nullptr;
+  for (int i = 0; colour && i < colour->GetSize(); ++i)
+  {
+    double node[6];
+    colour->GetNodeValue(i, node);
+    if (!std::isfinite(node[0]) || !std::isfinite(node[1]) || !std::isfinite(node[2]) || !std::isfinite(node[3]))
+    {
+      return "the colour transfer function has a node that is not finite";
+    }
+  }
+  return std::string();
+}
+
 bool VolumeRenderEngine::Render(vtkVolumeProperty* property, vtkCamera* camera,
+  vtkMatrix4x4* modelToWorld, int width, int height, const float* depth, float* rgba,
+  std::string& error)
+{
+  error = CheckView(property, camera, modelToWorld, true);
+  if (!error.empty())
+  {
+    return false;
+  }
+  try
+  {
+    return this->RenderFrame(property, camera, modelToWorld, width, height, depth, rgba, error);
+  }
+  catch (const std::bad_alloc&)
+  {
+    // (The image's own size is checked against the memory beforehand; the
+    // mesh's tables and an address-space or cgroup limit are not.)
+    error = "out of memory while rendering a " + std::to_string(width) + " x " + std::to_string(height) + " frame";
+    return false;
+  }
+}
+
+bool VolumeRenderEngine::RenderFrame(vtkVolumeProperty* property, vtkCamera* camera,
   vtkMatrix4x4* modelToWorld, int width, int height, const float* depth, float* rgba,
   std::string& error)
 {
@@ -208,6 +310,8 @@ bool VolumeRenderEngine::Render(vtkVolumeProperty* property, vtkCamera* camera,
   const int R = this->NumberOfRenderers;
   const size_t npix = static_cast<size_t>(width) * height;
   this->Layers.resize(4 * npix * R);
+  this->LayerSize[0] = width;
+  this->LayerSize[1] = height;
   this->BoardStats.assign(R, FrameStatistics());
   // The boards render side by side, one per core (each board's own loops
   // then run on the core it has); their cameras are copies, since a

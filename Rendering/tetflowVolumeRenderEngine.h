@@ -46,8 +46,16 @@ public:
    *  must be point or cell data of it (one component is used: the first). */
   bool SetInput(vtkDataSet* input, vtkDataArray* scalars, std::string& error);
 
+  /** Renders a frame into rgba (width * height * 4 floats).  False, with
+   *  error set, on a view that cannot be rendered (checked first: a
+   *  non-finite or degenerate camera, model matrix or transfer function, a
+   *  unit distance that is not positive) or when memory runs out. */
   bool Render(vtkVolumeProperty* property, vtkCamera* camera, vtkMatrix4x4* modelToWorld,
     int width, int height, const float* depth, float* rgba, std::string& error);
+  /** Why camera, modelToWorld (may be null) and property cannot be
+   *  rendered, or empty; checkClipping: the camera's clipping range too. */
+  static std::string CheckView(vtkVolumeProperty* property, vtkCamera* camera, vtkMatrix4x4* modelToWorld,
+    bool checkClipping);
 
   SortMethod Method = SortMethod::Automatic;
   /** With one renderer: the box (xmin, xmax, ymin, ymax, zmin, zmax) every
@@ -70,8 +78,11 @@ public:
   std::vector<FrameStatistics> BoardStats;
   /** Front-to-back order of the boards in the last frame. */
   std::vector<int> BoardOrder;
-  /** Board r's layer of the last frame (width * height * 4 floats), or
-   *  null; with one board there is no separate layer (it is the image). */
+  /** The size (width, height) the board layers were last rendered at. */
+  int LayerSize[2] = { 0, 0 };
+  /** Board r's layer of the last frame (LayerSize's width * height * 4
+   *  floats), or null; with one board there is no separate layer (it is
+   *  the image). */
   const float* Layer(int r) const
   {
     const size_t n = this->Layers.size() / std::max<size_t>(1, this->BoardStats.size());
@@ -92,6 +103,8 @@ public:
   void SetProgress(std::function<void(double)> progress) { this->Rasterizer.Progress = progress; }
 
 private:
+  bool RenderFrame(vtkVolumeProperty* property, vtkCamera* camera, vtkMatrix4x4* modelToWorld, int width, int height,
+    const float* depth, float* rgba, std::string& error);
   std::unique_ptr<PreparedMesh> Prepared;
   vtkDataSet* PreparedInput = nullptr;
   vtkDataArray* PreparedScalars = nullptr;

@@ -3,27 +3,29 @@
 #include "tetflowVolumeRenderEngine.h"
 
 #include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkColorTransferFunction.h"
 #include "vtkCompositionNetworkSimulator.h"
 #include "vtkDataSet.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
-#include "vtkCellData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTetrahedralMeshPreprocessor.h"
 #include "vtkUnstructuredGrid.h"
-#include "vtkColorTransferFunction.h"
-#include "vtkPiecewiseFunction.h"
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <new>
 #include <cmath>
 
 vtkStandardNewMacro(vtkCompositionNetworkImageFilter);
@@ -167,6 +169,49 @@ void FitClippingRange(vtkCamera* camera, const double bounds[6], vtkMatrix4x4* m
 }
 }
 
+namespace
+{
+// vtkRenderer::ResetCamera for one bounding box (model coordinates, with
+// the model matrix to world): focal point at the centre, the eye back along
+// the view plane normal until the bounding sphere fills the view angle.
+void FitCameraTo(vtkCamera* camera, const double bounds[6], vtkMatrix4x4* model)
+{
+  double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (int k = 0; k < 8; ++k)
+  {
+    double p[4] = { bounds[k & 1], bounds[2 + ((k >> 1) & 1)], bounds[4 + ((k >> 2) & 1)], 1.0 };
+    if (model)
+    {
+      model->MultiplyPoint(p, p);
+      for (int i = 0; i < 3; ++i)
+      {
+        p[i] /= p[3];
+      }
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+      lo[i] = std::min(lo[i], p[i]);
+      hi[i] = std::max(hi[i], p[i]);
+    }
+  }
+  const double centre[3] = { 0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2]) };
+  double radius = 0.5 * std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                          (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  if (!(radius > 0.0))
+  {
+    radius = 0.5;
+  }
+  double normal[3];
+  camera->GetViewPlaneNormal(normal);
+  const double distance = radius / std::sin(0.5 * camera->GetViewAngle() * vtkMath::Pi() / 180.0);
+  camera->SetFocalPoint(centre);
+  camera->SetPosition(
+    centre[0] + distance * normal[0], centre[1] + distance * normal[1], centre[2] + distance * normal[2]);
+  camera->SetParallelScale(radius);
+}
+}
+
 vtkCamera* vtkCompositionNetworkImageFilter::GetActiveCamera()
 {
   if (this->Camera)
@@ -189,6 +234,10 @@ vtkVolumeProperty* vtkCompositionNetworkImageFilter::GetActiveVolumeProperty()
   {
     return this->VolumeProperty;
   }
+  if (!this->ColorTransferFunction && !this->ScalarOpacityFunction && this->UseDefaultProperty)
+  {
+    return this->DefaultProperty;
+  }
   if (!this->ColorTransferFunction || !this->ScalarOpacityFunction)
   {
     return nullptr;
@@ -207,17 +256,60 @@ vtkVolumeProperty* vtkCompositionNetworkImageFilter::GetActiveVolumeProperty()
   return p;
 }
 
+void vtkCompositionNetworkImageFilter::SetDefaultProperty(double lo, double hi)
+{
+  // (Only rebuilt when the range changes: the engine rebuilds its transfer
+  // function when the property's functions are modified.)
+  vtkColorTransferFunction* colour = this->DefaultProperty->GetRGBTransferFunction(0);
+  vtkPiecewiseFunction* opacity = this->DefaultProperty->GetScalarOpacity(0);
+  if (hi <= lo)
+  {
+    hi = lo + 1.0;
+  }
+  double first[6], last[6];
+  if (colour->GetSize() == 2 && opacity->GetSize() == 2 && (colour->GetNodeValue(0, first), first[0] == lo) &&
+    (colour->GetNodeValue(1, last), last[0] == hi) &&
+    this->DefaultProperty->GetScalarOpacityUnitDistance(0) == this->ScalarOpacityUnitDistance)
+  {
+    return;
+  }
+  colour->RemoveAllPoints();
+  colour->AddRGBPoint(lo, 0.0, 0.0, 0.0);
+  colour->AddRGBPoint(hi, 1.0, 1.0, 1.0);
+  opacity->RemoveAllPoints();
+  opacity->AddPoint(lo, 0.0);
+  opacity->AddPoint(hi, 1.0);
+  this->DefaultProperty->SetScalarOpacityUnitDistance(0, this->ScalarOpacityUnitDistance);
+  this->DefaultProperty->SetInterpolationTypeToLinear();
+}
+
 bool vtkCompositionNetworkImageFilter::CheckParameters()
 {
   if (!this->GetActiveCamera() || !this->GetActiveVolumeProperty())
   {
     vtkErrorMacro("A camera and a volume property (or a colour transfer function and a scalar "
-                  "opacity function) are required.");
+                  "opacity function: both, or neither for the default grey ramp) are required.");
     return false;
   }
-  if (!(this->ScalarOpacityUnitDistance > 0.0) && !this->VolumeProperty)
+  if (!(this->ScalarOpacityUnitDistance > 0.0 && std::isfinite(this->ScalarOpacityUnitDistance)) &&
+    !this->VolumeProperty)
   {
     vtkErrorMacro("ScalarOpacityUnitDistance must be positive, not " << this->ScalarOpacityUnitDistance << ".");
+    return false;
+  }
+  // (Here, before any work, so that every rank of a distributed render
+  // agrees before it communicates.)
+  const std::string view = tetflow::VolumeRenderEngine::CheckView(
+    this->GetActiveVolumeProperty(), this->GetActiveCamera(), this->ModelMatrix, !this->ResetClippingRange);
+  if (!view.empty())
+  {
+    vtkErrorMacro("Cannot render this view: " << view << ".");
+    return false;
+  }
+  const std::string network = this->Engine->Network->ParameterError();
+  if (!network.empty())
+  {
+    vtkErrorMacro(<< network);
     return false;
   }
   if (this->Size[0] < 1 || this->Size[1] < 1 || this->Size[0] > 16384 || this->Size[1] > 16384)
@@ -251,6 +343,17 @@ int vtkCompositionNetworkImageFilter::RequestData(
 {
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
+  // (A failure leaves no image, nor the network's timeline: not the frame
+  // before's, which would pass for this one's.)
+  output->Initialize();
+  this->Engine->Network->ClearResults();
+  // Neither a property nor functions: the grey ramp, over the scalars'
+  // range once step I has found it.
+  this->UseDefaultProperty = !this->VolumeProperty && !this->ColorTransferFunction && !this->ScalarOpacityFunction;
+  if (this->UseDefaultProperty)
+  {
+    this->SetDefaultProperty(0.0, 1.0);
+  }
   if (!this->CheckParameters())
   {
     return 0;
@@ -265,9 +368,28 @@ int vtkCompositionNetworkImageFilter::RequestData(
   {
     return 0;
   }
+  if (this->UseDefaultProperty)
+  {
+    vtkDataArray* scalars = this->Preprocessor->GetCellScalars() ? tets->GetCellData()->GetScalars()
+                                                                 : tets->GetPointData()->GetScalars();
+    double range[2];
+    scalars->GetRange(range);
+    this->SetDefaultProperty(range[0], range[1]);
+  }
   double bounds[6];
   tets->GetBounds(bounds);
-  return this->RenderTetrahedra(tets, this->Preprocessor->GetCellScalars(), bounds, nullptr, output) ? 1 : 0;
+  try
+  {
+    return this->RenderTetrahedra(tets, this->Preprocessor->GetCellScalars(), bounds, nullptr, output) ? 1 : 0;
+  }
+  catch (const std::bad_alloc&)
+  {
+    // (The image's size is checked against the memory free; an address
+    // space or cgroup limit, or the mesh's own tables, can still exceed it.)
+    output->Initialize();
+    vtkErrorMacro("Out of memory rendering a " << this->Size[0] << " x " << this->Size[1] << " image.");
+    return 0;
+  }
 }
 
 vtkUnstructuredGrid* vtkCompositionNetworkImageFilter::PrepareTetrahedra(vtkDataSet* input)
@@ -331,6 +453,12 @@ bool vtkCompositionNetworkImageFilter::RenderTetrahedra(vtkUnstructuredGrid* tet
   rgba->SetName("RGBA");
   rgba->SetNumberOfComponents(4);
   rgba->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
+  if (rgba->GetNumberOfTuples() != static_cast<vtkIdType>(w) * h)
+  {
+    output->Initialize();
+    vtkErrorMacro("Out of memory for a " << w << " x " << h << " image.");
+    return false;
+  }
   output->GetPointData()->SetScalars(rgba);
   vtkDataArray* scalars = cellScalars ? tets->GetCellData()->GetScalars() : tets->GetPointData()->GetScalars();
   if (tets->GetNumberOfCells() == 0)
@@ -342,11 +470,16 @@ bool vtkCompositionNetworkImageFilter::RenderTetrahedra(vtkUnstructuredGrid* tet
   std::string error;
   if (!scalars || !this->Engine->SetInput(tets, scalars, error))
   {
+    output->Initialize();
     vtkErrorMacro("Cannot prepare the mesh: " << (scalars ? error : std::string("no scalars")));
     return false;
   }
   vtkNew<vtkCamera> camera;
   camera->DeepCopy(this->GetActiveCamera());
+  if (this->FitCamera)
+  {
+    FitCameraTo(camera, fitBounds, this->ModelMatrix);
+  }
   if (this->ResetClippingRange)
   {
     FitClippingRange(camera, fitBounds, this->ModelMatrix);
@@ -365,6 +498,8 @@ bool vtkCompositionNetworkImageFilter::RenderTetrahedra(vtkUnstructuredGrid* tet
   this->Engine->ClipBox.clear();
   if (!rendered)
   {
+    // (No image rather than one half drawn, or never drawn.)
+    output->Initialize();
     vtkErrorMacro("Rendering failed: " << error);
     return false;
   }
@@ -430,13 +565,21 @@ bool vtkCompositionNetworkImageFilter::GetLayer(int board, vtkImageData* image)
   {
     return false;
   }
-  const int w = this->Size[0], h = this->Size[1];
+  // The size the last frame was rendered at (Size may have changed since).
+  int dims[3];
+  output->GetDimensions(dims);
+  const int w = dims[0], h = dims[1];
+  const float* layer = this->Engine->Layer(board);
+  if (composite->GetNumberOfTuples() != static_cast<vtkIdType>(w) * h ||
+    (layer && (this->Engine->LayerSize[0] != w || this->Engine->LayerSize[1] != h)))
+  {
+    return false;
+  }
   image->SetDimensions(w, h, 1);
   vtkNew<vtkFloatArray> rgba;
   rgba->SetName("RGBA");
   rgba->SetNumberOfComponents(4);
   rgba->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
-  const float* layer = this->Engine->Layer(board);
   if (layer)
   {
     std::copy(layer, layer + 4 * static_cast<size_t>(w) * h, rgba->GetPointer(0));
@@ -530,6 +673,24 @@ void vtkCompositionNetworkImageFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PartitionMethod: " << this->PartitionMethod << "\n";
   os << indent << "SortMethod: " << this->SortMethod << "\n";
   os << indent << "ResetClippingRange: " << this->ResetClippingRange << "\n";
+  os << indent << "FitCamera: " << this->FitCamera << "\n";
+  os << indent << "PartitionCost: " << this->PartitionCost << "\n";
+  os << indent << "NetworkTiming: " << this->NetworkTiming << "\n";
+  os << indent << "NetworkTopology: " << vtkCompositionNetworkSimulator::GetTopologyName(this->Engine->Network->GetTopology())
+     << "\n";
   os << indent << "Camera: " << this->Camera << "\n";
+  os << indent << "CameraPosition: (" << this->CameraPosition[0] << ", " << this->CameraPosition[1] << ", "
+     << this->CameraPosition[2] << ")\n";
+  os << indent << "CameraFocalPoint: (" << this->CameraFocalPoint[0] << ", " << this->CameraFocalPoint[1] << ", "
+     << this->CameraFocalPoint[2] << ")\n";
+  os << indent << "CameraViewUp: (" << this->CameraViewUp[0] << ", " << this->CameraViewUp[1] << ", "
+     << this->CameraViewUp[2] << ")\n";
+  os << indent << "CameraViewAngle: " << this->CameraViewAngle << "\n";
+  os << indent << "CameraParallelProjection: " << this->CameraParallelProjection << "\n";
+  os << indent << "CameraParallelScale: " << this->CameraParallelScale << "\n";
   os << indent << "VolumeProperty: " << this->VolumeProperty << "\n";
+  os << indent << "ColorTransferFunction: " << this->ColorTransferFunction << "\n";
+  os << indent << "ScalarOpacityFunction: " << this->ScalarOpacityFunction << "\n";
+  os << indent << "ScalarOpacityUnitDistance: " << this->ScalarOpacityUnitDistance << "\n";
+  os << indent << "ModelMatrix: " << this->ModelMatrix << "\n";
 }

@@ -100,7 +100,10 @@ public:
    * Without a VolumeProperty object, the property is made from these: a
    * colour transfer function (ParaView's colour map, a
    * vtkDiscretizableColorTransferFunction, will do), a scalar opacity
-   * function and the unit distance (default 1).
+   * function and the unit distance (default 1).  With neither function
+   * (nor a property), this filter renders with a grey ramp and an opacity
+   * rising from 0 to 1 over the scalars' range (the distributed filter
+   * needs them given: its ranks see parts of the range).
    */
   virtual void SetColorTransferFunction(vtkColorTransferFunction*);
   vtkGetObjectMacro(ColorTransferFunction, vtkColorTransferFunction);
@@ -171,6 +174,17 @@ public:
   vtkSetMacro(ResetClippingRange, bool);
   vtkGetMacro(ResetClippingRange, bool);
   vtkBooleanMacro(ResetClippingRange, bool);
+  ///@}
+
+  ///@{
+  /** Fit the camera to the data before rendering, as vtkRenderer::ResetCamera
+   *  does (a copy of it: the camera given is not changed): the focal point
+   *  at the bounds' centre, the eye back along the camera's own direction
+   *  until the bounding sphere fills the view angle (parallel: the scale is
+   *  its radius).  Default off; the ParaView proxy's default is on. */
+  vtkSetMacro(FitCamera, bool);
+  vtkGetMacro(FitCamera, bool);
+  vtkBooleanMacro(FitCamera, bool);
   ///@}
 
   ///@{
@@ -257,10 +271,13 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   /** The camera and property in use: the objects, else those made from
-   *  the vectors and functions (null if neither is complete). */
+   *  the vectors and functions, else the default grey ramp where this
+   *  filter uses it (null if none applies). */
   vtkCamera* GetActiveCamera();
   vtkVolumeProperty* GetActiveVolumeProperty();
   bool CheckParameters();
+  /** The default grey ramp and opacity over [lo, hi]. */
+  void SetDefaultProperty(double lo, double hi);
   /** Step I on the input: its tetrahedra (cached), or null after an error. */
   vtkUnstructuredGrid* PrepareTetrahedra(vtkDataSet* input);
   /** Steps II-VII of tets into output (Size, "RGBA"), the near and far
@@ -290,7 +307,11 @@ protected:
   int NetworkTiming = TIMING_MEASURED;
   int SortMethod = SORT_AUTOMATIC;
   bool ResetClippingRange = true;
+  bool FitCamera = false;
   double PreprocessTime = 0.0;
+  // The grey ramp used without a property or functions (in-process only).
+  vtkNew<vtkVolumeProperty> DefaultProperty;
+  bool UseDefaultProperty = false;
 
   std::unique_ptr<tetflow::VolumeRenderEngine> Engine;
   vtkTetrahedralMeshPreprocessor* Preprocessor;

@@ -118,6 +118,8 @@ int vtkPCompositionNetworkImageFilter::RequestData(
   const int rank = c->GetLocalProcessId();
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
+  output->Initialize();  // (a failure leaves no image, not the frame before's)
+  this->UseDefaultProperty = false;  // (each rank would see its own part's range)
   const double t0 = Now();
   double times[4] = { 0, 0, 0, 0 };
 

@@ -89,14 +89,32 @@ void vtkCompositionNetworkSimulator::BinarySwapStep(
   }
 }
 
-bool vtkCompositionNetworkSimulator::Run(int width, int height, const std::vector<const float*>& layers,
-  const std::vector<int>& order, const double* renderTimes, float* out, const int* coveredBoxes)
+void vtkCompositionNetworkSimulator::ClearResults()
 {
-  // (A failed run leaves no result of the one before.)
   this->Events.clear();
   this->BytesSent = 0.0;
   this->NumberOfMessages = 0;
   this->FrameTime = 0.0;
+}
+
+std::string vtkCompositionNetworkSimulator::ParameterError()
+{
+  // (Written so that NaN fails too.)
+  if (!(this->LinkBandwidth > 0.0 && std::isfinite(this->LinkBandwidth)) ||
+    !(this->CompositeRate > 0.0 && std::isfinite(this->CompositeRate)) || this->RegionSize[0] < 1 ||
+    this->RegionSize[1] < 1 || !(this->LinkLatency >= 0.0 && std::isfinite(this->LinkLatency)) ||
+    !(this->BytesPerPixel >= 0.0 && std::isfinite(this->BytesPerPixel)))
+  {
+    return "The network's bandwidth, composite rate and region size must be positive and finite, its latency and "
+           "bytes a pixel finite and not negative.";
+  }
+  return std::string();
+}
+
+bool vtkCompositionNetworkSimulator::Run(int width, int height, const std::vector<const float*>& layers,
+  const std::vector<int>& order, const double* renderTimes, float* out, const int* coveredBoxes)
+{
+  this->ClearResults();  // (a failed run leaves no result of the one before)
   const int R = static_cast<int>(layers.size());
   if (R < 1 || static_cast<int>(order.size()) != R || width < 1 || height < 1 || !out)
   {
@@ -118,14 +136,10 @@ bool vtkCompositionNetworkSimulator::Run(int width, int height, const std::vecto
       return false;
     }
   }
-  // (Written so that NaN fails too.)
-  if (!(this->LinkBandwidth > 0.0 && std::isfinite(this->LinkBandwidth)) ||
-    !(this->CompositeRate > 0.0 && std::isfinite(this->CompositeRate)) || this->RegionSize[0] < 1 ||
-    this->RegionSize[1] < 1 || !(this->LinkLatency >= 0.0 && std::isfinite(this->LinkLatency)) ||
-    !(this->BytesPerPixel >= 0.0 && std::isfinite(this->BytesPerPixel)))
+  const std::string why = this->ParameterError();
+  if (!why.empty())
   {
-    vtkErrorMacro("Bandwidth, composite rate and region size must be positive and finite, latency and bytes "
-                  "a pixel finite and not negative.");
+    vtkErrorMacro(<< why);
     return false;
   }
 

@@ -93,6 +93,14 @@ public:
   vtkGetMacro(CompositeRate, double);
   ///@}
 
+  /** Why the parameters above cannot be timed (a bandwidth, composite
+   *  rate or region size that is not positive, anything not finite), or
+   *  empty.  Run() refuses them; the image filters check first. */
+  std::string ParameterError();
+  /** Forgets the last Run's results (its frame time, bytes, messages and
+   *  timeline), as a failed Run does. */
+  void ClearResults();
+
   /**
    * Composites R layers (width * height * 4 premultiplied floats each) in
    * the front-to-back order `order` (board indices) through the topology

@@ -19,6 +19,7 @@ bool vtkMultiPartEXRReader::ReadInformation()
 {
   this->Names.clear();
   this->Comments.clear();
+  this->HalfFloat.clear();
   try
   {
     Imf::MultiPartInputFile file(this->FileName.c_str());
@@ -28,6 +29,12 @@ bool vtkMultiPartEXRReader::ReadInformation()
       this->Names.push_back(header.hasName() ? header.name() : "part " + std::to_string(p));
       const auto* comment = header.findTypedAttribute<Imf::StringAttribute>("comments");
       this->Comments.push_back(comment ? comment->value() : "");
+      bool half = false;
+      for (auto c = header.channels().begin(); c != header.channels().end(); ++c)
+      {
+        half = half || c.channel().type == Imf::HALF;
+      }
+      this->HalfFloat.push_back(half);
     }
   }
   catch (const std::exception& e)
@@ -46,6 +53,11 @@ const char* vtkMultiPartEXRReader::GetPartName(int i)
 const char* vtkMultiPartEXRReader::GetPartComment(int i)
 {
   return (i >= 0 && i < this->GetNumberOfParts()) ? this->Comments[i].c_str() : nullptr;
+}
+
+bool vtkMultiPartEXRReader::GetPartHalfFloat(int i)
+{
+  return i >= 0 && i < this->GetNumberOfParts() && this->HalfFloat[i];
 }
 
 bool vtkMultiPartEXRReader::GetPart(int i, vtkImageData* image)

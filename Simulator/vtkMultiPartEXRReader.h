@@ -34,6 +34,9 @@ public:
   int GetNumberOfParts() { return static_cast<int>(this->Names.size()); }
   const char* GetPartName(int i);
   const char* GetPartComment(int i);
+  /** True if part i's channels are stored as half floats (11 bits of
+   *  mantissa: values within ~5e-4 of the floats written). */
+  bool GetPartHalfFloat(int i);
 
   /** Reads part i into image; false on failure. */
   bool GetPart(int i, vtkImageData* image);
@@ -44,6 +47,7 @@ protected:
 
   std::string FileName;
   std::vector<std::string> Names, Comments;
+  std::vector<bool> HalfFloat;
 
 private:
   vtkMultiPartEXRReader(const vtkMultiPartEXRReader&) = delete;

@@ -35,3 +35,21 @@ with open(os.path.join(tmp, "m.ele"), "w") as f:
 reader = pvs.TetFlowTetGenReader(FileName=os.path.join(tmp, "m.node"))
 one = servermanager.Fetch(reader)
 check(one.GetNumberOfCells() == 1 and one.GetNumberOfPoints() == 4, "TetFlowTetGenReader read the tetrahedron")
+# TetFlowRender as the menu applies it, with no map and no camera set: the
+# default grey ramp and the camera fitted to the data give an image (it was
+# an error: no maps), the same as the VTK filter's defaults with FitCamera.
+elevation = pvs.Elevation(Input=delaunay, LowPoint=[-0.5, 0, 0], HighPoint=[0.5, 0, 0])
+render = pvs.TetFlowRender(Input=elevation)
+render.Scalars = ["POINTS", "Elevation"]
+render.Size = [48, 48]
+render.UpdatePipeline()
+image = servermanager.Fetch(render)
+rgba = image.GetPointData().GetArray("RGBA") if image else None
+# Fitted, the ball (radius 0.5) fills 58 % of the bounding sphere's view
+# (radius 0.87): its centre is covered, the image's corners empty; the
+# default camera, at (0, 0, 1), would see it fill the whole image.
+centre = rgba.GetComponent(24 * 48 + 24, 3) if rgba else 0.0
+corners = [rgba.GetComponent(j * 48 + i, 3) for j in (0, 47) for i in (0, 47)] if rgba else [1.0]
+check(rgba is not None and centre > 0.05 and max(corners) == 0.0,
+      "TetFlowRender with its defaults: the data fitted in the image (centre alpha %.3f, corners %s)"
+      % (centre, corners))

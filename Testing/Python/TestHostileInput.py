@@ -202,6 +202,92 @@ for label, points, cells in (("a point id out of range", five, [[0, 1, 2, 3], [1
         check(errors and part.GetOutput().GetNumberOfBlocks() == 0,
               "partition into %d region(s), %s: a clear error" % (regions, label))
 
+# A view that cannot be rendered is an error before any work, and the
+# output holds no image (not an uninitialized one): NaN camera vectors, the
+# eye at the focal point, a view angle or parallel scale out of range, a
+# NaN clipping range (when the filter is told to keep it), a singular or
+# NaN model matrix, a NaN opacity node, a unit distance that is not
+# positive; the network's parameters too (a region size of 0 made the
+# distributed filter's region list grow without end).
+base_tets = tetrahedralize(base, "s")
+
+
+def bad_view(label, change):
+    f = tetflow.vtkCompositionNetworkImageFilter()
+    f.SetInputData(base_tets)
+    cam = view_camera(base, 30, 20)
+    prop = property_for((0.0, 1.0), 0.5)
+    f.SetCamera(cam)
+    f.SetVolumeProperty(prop)
+    f.SetSize(32, 32)
+    f.Update()
+    check(f.GetOutput().GetPointData().GetScalars() is not None, "%s: the view before renders" % label)
+    change(f, cam, prop)
+    f.Modified()
+    errors = []
+    f.AddObserver(vtk.vtkCommand.ErrorEvent, lambda o, e: errors.append(e))
+    f.Update()
+    check(errors and f.GetOutput().GetPointData().GetScalars() is None, "%s: an error and no image" % label)
+
+
+def singular():
+    m = vtk.vtkMatrix4x4()
+    m.SetElement(2, 2, 0.0)
+    return m
+
+
+def nan_matrix():
+    m = vtk.vtkMatrix4x4()
+    m.SetElement(0, 3, math.nan)
+    return m
+
+
+bad_view("a NaN camera position", lambda f, c, p: c.SetPosition(math.nan, 0, 0))
+bad_view("a NaN view up", lambda f, c, p: c.SetViewUp(0, math.nan, 1))
+bad_view("the eye at the focal point", lambda f, c, p: c.SetPosition(c.GetFocalPoint()))
+bad_view("a NaN view angle", lambda f, c, p: c.SetViewAngle(math.nan))
+bad_view("a zero parallel scale", lambda f, c, p: (c.ParallelProjectionOn(), c.SetParallelScale(0.0)))
+bad_view("a NaN clipping range kept", lambda f, c, p: (f.SetResetClippingRange(False), c.SetClippingRange(math.nan, 5)))
+bad_view("a singular model matrix", lambda f, c, p: f.SetModelMatrix(singular()))
+bad_view("a NaN model matrix", lambda f, c, p: f.SetModelMatrix(nan_matrix()))
+bad_view("a NaN opacity node", lambda f, c, p: p.GetScalarOpacity().AddPoint(0.5, math.nan))
+for unit in (0.0, -1.0, math.nan):
+    bad_view("a unit distance of %g" % unit, lambda f, c, p: p.SetScalarOpacityUnitDistance(unit))
+bad_view("a network region size of 0", lambda f, c, p: f.GetNetwork().SetRegionSize(0, 16))
+
+# A board's layer is that of the frame rendered: after SetSize, before the
+# next frame, GetLayer copied the new size's pixels out of the old layer
+# (a crash or garbage).
+f = tetflow.vtkCompositionNetworkImageFilter()
+f.SetInputData(base_tets)
+f.SetCamera(view_camera(base, 30, 20))
+f.SetVolumeProperty(property_for((0.0, 1.0), 0.5))
+f.SetSize(16, 16)
+f.SetNumberOfRenderers(2)
+f.Update()
+f.SetSize(4096, 4096)
+layer = vtk.vtkImageData()
+check(f.GetLayer(1, layer) and layer.GetDimensions() == (16, 16, 1), "GetLayer after SetSize: the frame's own 16 x 16")
+
+# The sorts prepare their input themselves (no preprocessor in front): a
+# cell whose point id is out of range is an error, not a crash.
+few = vtk.vtkUnstructuredGrid()
+fp = vtk.vtkPoints()
+for x in ((0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)):
+    fp.InsertNextPoint(*x)
+few.SetPoints(fp)
+few.InsertNextCell(vtk.VTK_TETRA, 4, [0, 1, 2, 3])
+few.InsertNextCell(vtk.VTK_TETRA, 4, [0, 1, 2, 1000000])
+for sort in (tetflow.vtkCircumsphereVisibilitySort, tetflow.vtkTopologicalVisibilitySort,
+             tetflow.vtkCentroidVisibilitySort):
+    order = sort()
+    order.SetInput(few)
+    order.SetCamera(view_camera(few, 30, 20))
+    errors = []
+    order.AddObserver(vtk.vtkCommand.ErrorEvent, lambda o, e: errors.append(e))
+    order.InitTraversal()
+    check(errors and order.GetNextCells() is None, "%s, a point id out of range: an error" % sort.__name__)
+
 # Disconnected pieces: two copies apart; against the brute force.
 two = grid_of(np.vstack([P, P + [1.5, 0.0, 0.2]]), np.vstack([C, C + len(P)]), np.concatenate([S, S]))
 cam = view_camera(two, 25, 15)
