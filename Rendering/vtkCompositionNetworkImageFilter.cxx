@@ -134,6 +134,24 @@ double AvailableMemory()
   return 0.0;
 }
 
+// Corner k (0..7) of a bounding box in model coordinates, in world
+// coordinates (through the model matrix, if any).
+void WorldCorner(const double bounds[6], vtkMatrix4x4* model, int k, double p[4])
+{
+  p[0] = bounds[k & 1];
+  p[1] = bounds[2 + ((k >> 1) & 1)];
+  p[2] = bounds[4 + ((k >> 2) & 1)];
+  p[3] = 1.0;
+  if (model)
+  {
+    model->MultiplyPoint(p, p);
+    for (int i = 0; i < 3; ++i)
+    {
+      p[i] /= p[3];
+    }
+  }
+}
+
 // vtkRenderer::ResetCameraClippingRange for one bounding box.
 void FitClippingRange(vtkCamera* camera, const double bounds[6], vtkMatrix4x4* model)
 {
@@ -145,15 +163,8 @@ void FitClippingRange(vtkCamera* camera, const double bounds[6], vtkMatrix4x4* m
   double range[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
   for (int k = 0; k < 8; ++k)
   {
-    double p[4] = { bounds[k & 1], bounds[2 + ((k >> 1) & 1)], bounds[4 + ((k >> 2) & 1)], 1.0 };
-    if (model)
-    {
-      model->MultiplyPoint(p, p);
-      for (int i = 0; i < 3; ++i)
-      {
-        p[i] /= p[3];
-      }
-    }
+    double p[4];
+    WorldCorner(bounds, model, k, p);
     const double dist = a * p[0] + b * p[1] + c * p[2] + d;
     range[0] = std::min(range[0], dist);
     range[1] = std::max(range[1], dist);
@@ -167,10 +178,7 @@ void FitClippingRange(vtkCamera* camera, const double bounds[6], vtkMatrix4x4* m
   range[0] = std::max(range[0], 0.001 * range[1]);
   camera->SetClippingRange(range);
 }
-}
 
-namespace
-{
 // vtkRenderer::ResetCamera for one bounding box (model coordinates, with
 // the model matrix to world): focal point at the centre, the eye back along
 // the view plane normal until the bounding sphere fills the view angle.
@@ -180,15 +188,8 @@ void FitCameraTo(vtkCamera* camera, const double bounds[6], vtkMatrix4x4* model)
   double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
   for (int k = 0; k < 8; ++k)
   {
-    double p[4] = { bounds[k & 1], bounds[2 + ((k >> 1) & 1)], bounds[4 + ((k >> 2) & 1)], 1.0 };
-    if (model)
-    {
-      model->MultiplyPoint(p, p);
-      for (int i = 0; i < 3; ++i)
-      {
-        p[i] /= p[3];
-      }
-    }
+    double p[4];
+    WorldCorner(bounds, model, k, p);
     for (int i = 0; i < 3; ++i)
     {
       lo[i] = std::min(lo[i], p[i]);

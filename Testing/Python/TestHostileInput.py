@@ -15,7 +15,7 @@ from vtkmodules.util import numpy_support as ns
 
 import tetflow
 from tetflow_testing import (BruteForceReference, check, dataset, diagonal, pixel_rays, property_for, tetflow_image,
-                             tetrahedralize, view_camera)
+                             tetrahedra_from_lists, tetrahedralize, view_camera)
 
 vtk.vtkLogger.SetStderrVerbosity(vtk.vtkLogger.VERBOSITY_OFF)
 W = H = 96
@@ -152,25 +152,11 @@ for label, cells in (("index past the points", np.vstack([C[:10], [[0, 1, 2, len
 # 3 or 5 ids) would be read past their ends (a crash, or the next cell's
 # ids taken): a clear error.  The same for a vtkPolyData whose triangles
 # point nowhere (it has no 3D cell; its cells are not read for that).
-def cells_of(points, cells):
-    g = vtk.vtkUnstructuredGrid()
-    p = vtk.vtkPoints()
-    for x in points:
-        p.InsertNextPoint(*x)
-    g.SetPoints(p)
-    for ids in cells:
-        g.InsertNextCell(vtk.VTK_TETRA, len(ids), ids)
-    s = ns.numpy_to_vtk(np.arange(len(points), dtype=np.float32), deep=1)
-    s.SetName("s")
-    g.GetPointData().SetScalars(s)
-    return g
-
-
 five = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1)]
 for label, cells in (("a tetrahedron of 3 ids before a good one", [[0, 1, 2], [1, 2, 3, 4]]),
                      ("a tetrahedron of 2 ids last", [[1, 2, 3, 4], [0, 1]]),
                      ("a tetrahedron of 5 ids", [[0, 1, 2, 3, 4]])):
-    pre, errors = preprocess(cells_of(five, cells))
+    pre, errors = preprocess(tetrahedra_from_lists(five, cells))
     check(errors and pre.GetOutput().GetNumberOfCells() == 0, "%s: a clear error" % label)
 poly = vtk.vtkPolyData()
 pp = vtk.vtkPoints()
@@ -194,7 +180,7 @@ for label, points, cells in (("a point id out of range", five, [[0, 1, 2, 3], [1
                              ("an infinite coordinate", five[:4] + [(math.inf, 1, 1)], [[0, 1, 2, 3], [1, 2, 3, 4]])):
     for regions in (1, 2):
         part = tetflow.vtkObjectSpacePartitioner()
-        part.SetInputData(cells_of(points, cells))
+        part.SetInputData(tetrahedra_from_lists(points, cells))
         part.SetNumberOfRegions(regions)
         errors = []
         part.AddObserver(vtk.vtkCommand.ErrorEvent, lambda o, e: errors.append(e))
@@ -271,13 +257,7 @@ check(f.GetLayer(1, layer) and layer.GetDimensions() == (16, 16, 1), "GetLayer a
 
 # The sorts prepare their input themselves (no preprocessor in front): a
 # cell whose point id is out of range is an error, not a crash.
-few = vtk.vtkUnstructuredGrid()
-fp = vtk.vtkPoints()
-for x in ((0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)):
-    fp.InsertNextPoint(*x)
-few.SetPoints(fp)
-few.InsertNextCell(vtk.VTK_TETRA, 4, [0, 1, 2, 3])
-few.InsertNextCell(vtk.VTK_TETRA, 4, [0, 1, 2, 1000000])
+few = tetrahedra_from_lists(five[:4], [[0, 1, 2, 3], [0, 1, 2, 1000000]])
 for sort in (tetflow.vtkCircumsphereVisibilitySort, tetflow.vtkTopologicalVisibilitySort,
              tetflow.vtkCentroidVisibilitySort):
     order = sort()

@@ -201,7 +201,7 @@ check(dupd.GetOutput().GetNumberOfCells() > 0 and used.max() < 200 and len(np.un
       "CGAL: duplicate points, every tetrahedron uses the first copy")
 
 # The exact Delaunay check: zero on CGAL's mesh, many on the hex-derived NASA grids.
-from tetflow_testing import dataset, tetrahedralize  # noqa: E402
+from tetflow_testing import dataset, tetrahedra_from_lists, tetrahedralize  # noqa: E402
 checker = tetflow.vtkDelaunayCheck()
 check(checker.Check(d) and checker.GetNumberOfViolations() == 0 and checker.GetNumberOfCosphericalFaces() == 0
       and checker.IsDelaunay(), "Delaunay check: CGAL's mesh has no violation (%d interior faces)" % checker.GetNumberOfInteriorFaces())
@@ -213,17 +213,6 @@ for name in ("bluntfin", "comb"):
 # Its input checked: a point id out of range, a tetrahedron of two ids, a
 # NaN point (the predicates would read past the points, stale ids, or
 # compare NaN): an error, not a crash or an answer.
-def tets_of(points, cells):
-    g = vtk.vtkUnstructuredGrid()
-    p = vtk.vtkPoints()
-    for x in points:
-        p.InsertNextPoint(*x)
-    g.SetPoints(p)
-    for ids in cells:
-        g.InsertNextCell(vtk.VTK_TETRA, len(ids), ids)
-    return g
-
-
 five = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1)]
 for label, points, cells in (("a point id out of range", five, [[0, 1, 2, 3], [1, 2, 3, 50000000]]),
                              ("a tetrahedron of two ids", five, [[0, 1, 2, 3], [1, 2]]),
@@ -231,5 +220,5 @@ for label, points, cells in (("a point id out of range", five, [[0, 1, 2, 3], [1
     checker = tetflow.vtkDelaunayCheck()
     errors = []
     checker.AddObserver(vtk.vtkCommand.ErrorEvent, lambda o, e: errors.append(e))
-    check(not checker.Check(tets_of(points, cells)) and errors and not checker.IsDelaunay(),
+    check(not checker.Check(tetrahedra_from_lists(points, cells)) and errors and not checker.IsDelaunay(),
           "Delaunay check, %s: an error" % label)

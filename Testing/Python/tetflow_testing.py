@@ -57,6 +57,24 @@ def tetrahedralize(grid, array):
     return pre.GetOutput()
 
 
+def tetrahedra_from_lists(points, cells, scalar=True):
+    """A vtkUnstructuredGrid of VTK_TETRA cells given as id lists of any
+    length (malformed ones included, for the tests of bad input), with the
+    point scalar "s" = the point's index if scalar."""
+    g = vtk.vtkUnstructuredGrid()
+    p = vtk.vtkPoints()
+    for x in points:
+        p.InsertNextPoint(*x)
+    g.SetPoints(p)
+    for ids in cells:
+        g.InsertNextCell(vtk.VTK_TETRA, len(ids), ids)
+    if scalar:
+        s = ns.numpy_to_vtk(np.arange(len(points), dtype=np.float32), deep=1)
+        s.SetName("s")
+        g.GetPointData().SetScalars(s)
+    return g
+
+
 def property_for(scalar_range, unit_distance, opacities=(0.0, 0.3, 0.1, 0.6, 1.0), colors=None):
     """Colour and opacity with the same nodes, in RGB: there VTK's linear ray
     integrator is exact too (it drops every opacity node but the first)."""
