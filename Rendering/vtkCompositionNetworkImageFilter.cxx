@@ -24,9 +24,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <new>
-#include <cmath>
 
 vtkStandardNewMacro(vtkCompositionNetworkImageFilter);
 vtkCxxSetObjectMacro(vtkCompositionNetworkImageFilter, Camera, vtkCamera);
@@ -259,24 +259,24 @@ vtkVolumeProperty* vtkCompositionNetworkImageFilter::GetActiveVolumeProperty()
 
 void vtkCompositionNetworkImageFilter::SetDefaultProperty(double lo, double hi)
 {
-  // (Only rebuilt when the range changes: the engine rebuilds its transfer
-  // function when the property's functions are modified.)
-  vtkColorTransferFunction* colour = this->DefaultProperty->GetRGBTransferFunction(0);
-  vtkPiecewiseFunction* opacity = this->DefaultProperty->GetScalarOpacity(0);
   if (hi <= lo)
   {
     hi = lo + 1.0;
   }
-  double first[6], last[6];
-  if (colour->GetSize() == 2 && opacity->GetSize() == 2 && (colour->GetNodeValue(0, first), first[0] == lo) &&
-    (colour->GetNodeValue(1, last), last[0] == hi) &&
+  // (Rebuilt only when the range or the unit distance changes: the engine
+  // rebuilds its transfer function whenever the functions are modified.)
+  if (this->DefaultRange[0] == lo && this->DefaultRange[1] == hi &&
     this->DefaultProperty->GetScalarOpacityUnitDistance(0) == this->ScalarOpacityUnitDistance)
   {
     return;
   }
+  this->DefaultRange[0] = lo;
+  this->DefaultRange[1] = hi;
+  vtkColorTransferFunction* colour = this->DefaultProperty->GetRGBTransferFunction(0);
   colour->RemoveAllPoints();
   colour->AddRGBPoint(lo, 0.0, 0.0, 0.0);
   colour->AddRGBPoint(hi, 1.0, 1.0, 1.0);
+  vtkPiecewiseFunction* opacity = this->DefaultProperty->GetScalarOpacity(0);
   opacity->RemoveAllPoints();
   opacity->AddPoint(lo, 0.0);
   opacity->AddPoint(hi, 1.0);
@@ -350,11 +350,8 @@ int vtkCompositionNetworkImageFilter::RequestData(
   this->Engine->Network->ClearResults();
   // Neither a property nor functions: the grey ramp, over the scalars'
   // range once step I has found it.
+  // (Until then, the range of the frame before, or VTK's default functions.)
   this->UseDefaultProperty = !this->VolumeProperty && !this->ColorTransferFunction && !this->ScalarOpacityFunction;
-  if (this->UseDefaultProperty)
-  {
-    this->SetDefaultProperty(0.0, 1.0);
-  }
   if (!this->CheckParameters())
   {
     return 0;

@@ -311,6 +311,7 @@ protected:
   double PreprocessTime = 0.0;
   // The grey ramp used without a property or functions (in-process only).
   vtkNew<vtkVolumeProperty> DefaultProperty;
+  double DefaultRange[2] = { 0.0, 0.0 };  // its functions' range (none yet)
   bool UseDefaultProperty = false;
 
   std::unique_ptr<tetflow::VolumeRenderEngine> Engine;
