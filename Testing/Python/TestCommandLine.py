@@ -105,18 +105,23 @@ with tempfile.TemporaryDirectory() as tmp:
     # An output that exists and is no regular file (a FIFO here; /dev/null,
     # a terminal) is written in place: a rename would have replaced it.
     import threading
-    fifo = os.path.join(tmp, "report.fifo")
+    fifo, png_fifo = os.path.join(tmp, "report.fifo"), os.path.join(tmp, "image.fifo")
     os.mkfifo(fifo)
-    received = []
-    reader = threading.Thread(target=lambda: received.append(open(fifo).read()))
-    reader.start()
-    rc, so, se = tetflow("render", spx, "-o", out, "--size", "32x32", "--report", fifo)
-    reader.join(60)
+    os.mkfifo(png_fifo)
+    received, image = [], []
+    readers = [threading.Thread(target=lambda: received.append(open(fifo).read())),
+               threading.Thread(target=lambda: image.append(open(png_fifo, "rb").read()))]
+    for r in readers:
+        r.start()
+    rc, so, se = tetflow("render", spx, "-o", png_fifo, "--size", "32x32", "--report", fifo)
+    for r in readers:
+        r.join(60)
     check(rc == 0 and received and json.loads(received[0])["tetrahedra"] == 12936
-          and stat.S_ISFIFO(os.stat(fifo).st_mode),
-          "a FIFO as the report: written through, still a FIFO (%s)" % se.strip())
+          and image and image[0][:8] == b"\x89PNG\r\n\x1a\n"
+          and stat.S_ISFIFO(os.stat(fifo).st_mode) and stat.S_ISFIFO(os.stat(png_fifo).st_mode),
+          "FIFOs as the image and the report: written through, still FIFOs (%s)" % se.strip())
     os.unlink(fifo)
-    os.unlink(out)
+    os.unlink(png_fifo)
 
     # All or none: OutputFiles renames its outputs only when the whole block
     # succeeds, and removes every temporary file otherwise.

@@ -7,6 +7,7 @@ import argparse
 import json
 import math
 import os
+import stat
 import sys
 import time
 
@@ -245,7 +246,8 @@ def write_png(path, rgb, shown=None):
     with quiet_stderr():  # (libpng prints its own complaints)
         writer.Write()  # Update() would not encode the PNG
     catcher.check(shown)
-    if not os.path.exists(path) or os.path.getsize(path) == 0:
+    # (A device or FIFO written in place has no size to check.)
+    if not os.path.exists(path) or (stat.S_ISREG(os.stat(path).st_mode) and os.path.getsize(path) == 0):
         raise TetFlowError("%s: could not be written" % shown)
 
 
