@@ -1,7 +1,7 @@
 // What a cell type fixes, known without touching any cell's points: its
 // dimension, and its number of points where the type has one number (a
-// tetrahedron 4, a hexahedron 8; polygons, polyhedra and higher-order
-// cells any).  Filters check each cell's size against it before reading
+// tetrahedron 4, a hexahedron 8, a quadratic tetrahedron 10; polygons,
+// polyhedra and Lagrange or Bezier cells any).  Filters check each cell's size against it before reading
 // the cell, since a tetrahedron with three ids would be read into the next
 // cell's ids or past the end of the array.  Found once per type from a cell
 // of that type made empty (vtkGenericCell), then looked up.
@@ -9,6 +9,7 @@
 #ifndef tetflowCellTypeFacts_h
 #define tetflowCellTypeFacts_h
 
+#include "vtkCellType.h"
 #include "vtkGenericCell.h"
 #include "vtkNew.h"
 
@@ -40,7 +41,9 @@ private:
       this->Probe->SetCellType(type);
       const bool known = this->Probe->GetCellType() == type;
       f.Dimension = known ? this->Probe->GetCellDimension() : -1;
-      f.Points = known ? static_cast<int>(this->Probe->GetNumberOfPoints()) : 0;
+      // (Higher-order types, Lagrange and Bezier, take any number: an
+      // empty one reports its linear corners' count.)
+      f.Points = known && type < VTK_HIGHER_ORDER_EDGE ? static_cast<int>(this->Probe->GetNumberOfPoints()) : 0;
       f.Known = true;
     }
     return f;

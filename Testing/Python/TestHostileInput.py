@@ -158,6 +158,14 @@ for label, cells in (("a tetrahedron of 3 ids before a good one", [[0, 1, 2], [1
                      ("a tetrahedron of 5 ids", [[0, 1, 2, 3, 4]])):
     pre, errors = preprocess(tetrahedra_from_lists(five, cells))
     check(errors and pre.GetOutput().GetNumberOfCells() == 0, "%s: a clear error" % label)
+# (Higher-order cells take any number of points: a Lagrange tetrahedron of
+# order 2 has 10, and is split, not refused.)
+lagrange = tetrahedra_from_lists([(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1), (0.5, 0, 0), (0.5, 0.5, 0),
+                                  (0, 0.5, 0), (0, 0, 0.5), (0.5, 0, 0.5), (0, 0.5, 0.5)], [])
+lagrange.InsertNextCell(vtk.VTK_LAGRANGE_TETRAHEDRON, 10, list(range(10)))
+pre, errors = preprocess(lagrange)
+check(not errors and pre.GetOutput().GetNumberOfCells() > 0,
+      "a Lagrange tetrahedron of 10 points: split into %d tetrahedra" % pre.GetOutput().GetNumberOfCells())
 poly = vtk.vtkPolyData()
 pp = vtk.vtkPoints()
 for x in five[:3]:
