@@ -13,6 +13,9 @@
 #include <ImfMultiPartInputFile.h>
 #include <ImfStringAttribute.h>
 
+#include <algorithm>
+#include <string>
+
 vtkStandardNewMacro(vtkMultiPartEXRReader);
 
 bool vtkMultiPartEXRReader::ReadInformation()
@@ -70,6 +73,15 @@ bool vtkMultiPartEXRReader::GetPart(int i, vtkImageData* image)
   try
   {
     Imf::MultiPartInputFile file(this->FileName.c_str());
+    // (The names and comments are those ReadInformation() found: a file
+    // rewritten since would hand out one part under another's name.)
+    const Imf::Header& header = file.header(std::min(i, file.parts() - 1));
+    if (file.parts() != this->GetNumberOfParts() ||
+      (header.hasName() ? header.name() : "part " + std::to_string(i)) != this->Names[i])
+    {
+      vtkErrorMacro("'" << this->FileName << "' changed since ReadInformation(): read its information again.");
+      return false;
+    }
     Imf::InputPart part(file, i);
     const Imath::Box2i window = part.header().dataWindow();
     const int w = window.max.x - window.min.x + 1, h = window.max.y - window.min.y + 1;

@@ -71,6 +71,8 @@ with tempfile.TemporaryDirectory() as tmp:
     bad("bad colour map file", "render", "demo", "-o", out, "--colormap", write("map.json", "{\"RGBPoints\": [1, 2]}"))
     bad("output in a missing directory", "render", "demo", "-o", os.path.join(tmp, "no", "dir.png"))
     bad("PLOT3D without --q", "render", os.path.join(DATA, "plot3d", "bluntfinxyz.bin"), "-o", out)
+    bad("--q with a file that is not PLOT3D", "render", os.path.join(DATA, "spx", "spx.off"), "-o", out,
+        "--q", os.path.join(DATA, "plot3d", "bluntfinq.bin"), says="--q")
     bad("no command")
     bad("a mesh without any array", "render", os.path.join(DATA, "vtkdata_small", "a_grid.vtk"), "-o", out)
     spx = os.path.join(DATA, "spx", "spx.off")

@@ -33,6 +33,27 @@ with tempfile.TemporaryDirectory() as tmp:
             "--layers-half")
     h = run("exrheader", exr)
     check(p.returncode == 0 and "16-bit floating-point" in h.stdout, "half-float layers")
+    # The example reads them back within half floats' bound (it failed on every half-float file).
+    e = run(sys.executable, EXAMPLE, exr)
+    check(e.returncode == 0 and "half floats" in e.stdout,
+          "half-float layers: the example composites them back (%s)" % e.stdout.strip().splitlines()[-1])
+    # A file rewritten after ReadInformation(): GetPart refuses, rather than
+    # hand out a part under another's name.
+    import vtk
+    import tetflow
+    reader = tetflow.vtkMultiPartEXRReader()
+    reader.SetFileName(exr)
+    check(reader.ReadInformation() and reader.GetNumberOfParts() == 4 and reader.GetPartHalfFloat(0),
+          "half-float layers: 4 parts, read as half floats")
+    writer = tetflow.vtkMultiPartEXRWriter()
+    writer.SetFileName(exr)
+    one = vtk.vtkImageData()
+    reader.GetPart(3, one)
+    writer.AddPart("only", one)
+    check(writer.Write(), "the file rewritten with one part")
+    errors = []
+    reader.AddObserver("ErrorEvent", lambda o, e: errors.append(e))
+    check(not reader.GetPart(0, vtk.vtkImageData()) and errors, "GetPart after the file changed: an error")
     os.unlink(exr)
     chart = os.path.join(tmp, "timeline.png")
     p = run(sys.executable, "-m", "tetflow.cli", "render", "demo", "-o", png, "--renderers", "6",

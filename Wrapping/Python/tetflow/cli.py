@@ -88,6 +88,8 @@ GENERIC_VIEW = {"azimuth": 30.0, "elevation": 20.0, "zoom": 1.0, "opacity": None
 
 def load_input(args, progress):
     if args.input == "demo":
+        if args.q is not None:
+            raise TetFlowError("--q names a PLOT3D solution file; the demo scene takes none")
         from .demo import MAX_SCALE, MIN_SCALE, make_demo
         if not MIN_SCALE <= args.demo_scale <= MAX_SCALE:
             raise TetFlowError("--demo-scale must be between %g and %g, not %g" % (MIN_SCALE, MAX_SCALE, args.demo_scale))

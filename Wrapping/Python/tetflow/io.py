@@ -95,6 +95,10 @@ def read_dataset(path, q=None, progress=None):
     if os.path.getsize(path) == 0:
         raise TetFlowError("%s: the file is empty" % path)
     ext = os.path.splitext(path)[1].lower()
+    plot3d = (".bin", ".xyz", ".x", ".p3d", ".q")
+    if q is not None and ext not in plot3d:
+        raise TetFlowError("%s: --q names a PLOT3D solution file, for a PLOT3D grid file (.bin/.xyz), not '%s'"
+                           % (path, ext or "no extension"))
     if ext == ".vtu":
         from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
         reader = vtkXMLUnstructuredGridReader()
@@ -125,7 +129,7 @@ def read_dataset(path, q=None, progress=None):
                 reader.SetObjectArrayStatus(kind, reader.GetObjectArrayName(kind, i), 1)
         reader.SetAllArrayStatus(vtkExodusIIReader.NODAL, 1)
         reader.SetAllArrayStatus(vtkExodusIIReader.ELEM_BLOCK_ELEM_CONN, 1)
-    elif ext in (".bin", ".xyz", ".x", ".p3d", ".q"):
+    elif ext in plot3d:
         from vtkmodules.vtkIOParallel import vtkMultiBlockPLOT3DReader
         if q is None:
             raise TetFlowError("%s: PLOT3D needs the solution file: pass --q FILE" % path)
