@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <new>
 
 vtkStandardNewMacro(vtkCompositionNetworkVolumeMapper);
 
@@ -136,7 +137,17 @@ void vtkCompositionNetworkVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     opaque = std::any_of(this->Depth.begin(), this->Depth.end(), [](float z) { return z < 1.0f; });
   }
 
-  if (!this->RenderImage(ren, vol, w, h, opaque ? this->Depth.data() : nullptr, this->Image.data()))
+  bool rendered = false;
+  try
+  {
+    rendered = this->RenderImage(ren, vol, w, h, opaque ? this->Depth.data() : nullptr, this->Image.data());
+  }
+  catch (const std::bad_alloc&)
+  {
+    // (Step I of a large mesh can exceed an address-space or cgroup limit.)
+    vtkErrorMacro("Out of memory rendering the volume.");
+  }
+  if (!rendered)
   {
     return;
   }

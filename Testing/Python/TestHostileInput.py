@@ -8,6 +8,9 @@ determinism: the same image bit for bit with 1 and 2 threads, with several
 boards, and from run to run."""
 
 import math
+import os
+import subprocess
+import sys
 
 import numpy as np
 import vtk
@@ -318,6 +321,38 @@ errors = []
 f.AddObserver(vtk.vtkCommand.ErrorEvent, lambda o, e: errors.append(e))
 f.Update()
 check(errors, "16384 x 16384 on 4096 boards: refused before allocating")
+
+# Memory that runs out anyway (the check above reads the memory free, not an
+# address-space or cgroup limit): an error, not std::terminate.  In a child
+# limited to 3 GB of address space (not under ASan, whose shadow memory
+# needs far more).
+if "asan" not in os.environ.get("LD_PRELOAD", ""):
+    child = """
+import resource, sys, vtk, tetflow
+resource.setrlimit(resource.RLIMIT_AS, (3 << 30, 3 << 30))
+sys.path.insert(0, %r)
+from tetflow_testing import property_for, view_camera
+s = vtk.vtkSphereSource(); s.Update()
+d = tetflow.vtkCGALDelaunayTetrahedralizer(); d.SetInputData(s.GetOutput())
+e = vtk.vtkElevationFilter(); e.SetInputConnection(d.GetOutputPort()); e.Update()
+f = tetflow.vtkCompositionNetworkImageFilter(); f.SetInputData(e.GetOutput())
+f.SetVolumeProperty(property_for((0.0, 1.0), 0.5)); f.SetCamera(view_camera(e.GetOutput(), 30, 20))
+f.SetSize(16384, 16384)
+class Errors(list):
+    CallDataType = "string0"
+
+    def __call__(self, obj, event, message):
+        self.append(message)
+
+
+errors = Errors()
+f.AddObserver("ErrorEvent", errors)
+f.Update()
+print("errors", len(errors), "out of memory" in " ".join(errors).lower())
+""" % os.path.dirname(os.path.abspath(__file__))
+    r = subprocess.run([sys.executable, "-c", child], capture_output=True, text=True, timeout=300)
+    check(r.returncode == 0 and "errors 1 True" in r.stdout,
+          "16384 x 16384 in 3 GB of address space: an error (exit %d, %r)" % (r.returncode, r.stdout.strip()))
 
 # Determinism: 1 and 2 threads, boards, run to run: bit for bit.
 post, array = dataset("post")
