@@ -319,8 +319,8 @@ def write_json(path, data):
         f.write("\n")
 
 
-def render_outputs(args):
-    """The render command's output files, checked before any work."""
+def check_render_arguments(args):
+    """The render command's outputs and unit distance, checked before any work."""
     outputs = [args.output] + [x for x in (args.report, args.layers, args.timeline) if x]
     check_outputs(outputs, [args.input if args.input != "demo" else None, args.q])
     if args.unit_distance is not None and not args.unit_distance > 0:
@@ -335,7 +335,7 @@ def cmd_render(args):
         raise TetFlowError("--renderers must be between 1 and 4096, not %d" % args.renderers)
     if args.mpi:
         return cmd_render_mpi(args)
-    render_outputs(args)
+    check_render_arguments(args)
     start = time.time()
     progress = Progress(sys.stderr.isatty())
     data, pre, tets, f, prop, cam = prepare(args, progress)
@@ -390,7 +390,7 @@ def cmd_render_mpi(args):
     failure, scene, tets, pre = None, None, vtkUnstructuredGrid(), None
     if rank == 0:
         try:
-            render_outputs(args)
+            check_render_arguments(args)
             _, pre, tets, scene = load_scene(args, Progress(sys.stderr.isatty()))
         except TetFlowError as error:
             failure = str(error)

@@ -183,7 +183,8 @@ def check_outputs(outputs, inputs=()):
     """Refuses, before any work, outputs that cannot be written: in a
     directory that does not exist, a directory themselves, one file named
     twice, or an input (which the output would destroy)."""
-    taken = {os.path.realpath(i): "an input" for i in inputs if i and os.path.exists(i)}  # (and the outputs so far)
+    # What each real path already is: an input, then the outputs so far.
+    taken = {os.path.realpath(i): "an input" for i in inputs if i and os.path.exists(i)}
     for out in outputs:
         if os.path.isdir(out):
             raise TetFlowError("%s: is a directory" % out)
