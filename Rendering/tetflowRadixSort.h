@@ -1,19 +1,20 @@
-// Stable LSD radix sort of float keys (passes of 11, 11 and 10 bits),
-// returning the permutation: O(n), about 4x faster than std::sort on a
-// million keys.
-// Each pass scatters fixed chunks of the elements in parallel
-// (vtkSMPTools); a chunk's elements go, in their order, after those of the
-// chunks before it in each bucket, so the result is the stable order
-// whatever the number of threads.  The buffers are kept between calls.
+// Stable radix sort of float keys, returning the permutation: O(n), about
+// 4x faster than std::sort on a million keys.  Optionally the runs of equal
+// keys are ordered by a second float (the circumscribing-sphere sort's
+// rounding residuals) in the same call.
 //
-// Every pass's counts come from one read of the keys: pass p + 1's chunks
-// are ranges of pass p's buckets (up to 8, contiguous in its output),
-// so an element's chunk in pass p + 1 is known from its own digit p, and
-// each chunk's count of each digit p + 1 can be taken before any pass
-// runs.  The passes move (key, index) pairs packed in 64 bits, the first
-// one taking the index from the position and the last writing the index
-// alone: against a histogram read of the keys before each pass and keys
-// and indices moved in separate arrays, about half the memory traffic.
+// Most significant digit first: one pass through memory scatters (key,
+// index) pairs by an 11-bit top digit (fixed chunks in parallel, each
+// chunk's elements after the chunks' before it in every bucket: the stable
+// order whatever the number of threads); then each bucket (a few hundred
+// to a few thousand keys, in cache) is sorted by its low bits on its own,
+// the buckets in parallel.  On this project's machine a pass through
+// memory costs its stores' line fills, so three least-significant-digit
+// passes over all the keys (the earlier algorithm) took ~25 % longer on
+// the power distances of a million cells, and refining the ties after
+// them gathered the second keys at random from memory (~5 ns each); here
+// they travel with the pairs and are read from the bucket's copy in
+// cache.  The buffers are kept between calls.
 
 #ifndef tetflowRadixSort_h
 #define tetflowRadixSort_h
@@ -32,8 +33,31 @@ namespace tetflow
 
 struct RadixSortScratch
 {
-  std::vector<uint64_t> Pairs, Pairs2;  // (key << 32) | index
-  std::vector<uint32_t> Count;          // [pass][chunk][bucket]
+  std::vector<uint64_t> Pairs;  // (key bits << 32) | index, by top digit
+  std::vector<float> Second;    // the second keys, at the pairs' positions
+  std::vector<uint32_t> Count;  // [chunk][bucket], then each bucket's start (top 22 bits: [pass][chunk][bucket])
+  // A thread's buffers for its buckets, as large as its largest bucket.
+  struct Bucket
+  {
+    std::vector<uint64_t> Items, Moved;  // (low bits << 32) | position in the bucket
+    std::vector<uint32_t> Bits;          // the sorted keys' bits
+    std::vector<float> Second;           // the sorted keys' second keys
+    std::vector<std::pair<float, int32_t>> Run;
+    std::vector<uint64_t> Split;     // a large bucket's pairs by the next 8 bits
+    std::vector<float> SplitSecond;  // and their second keys
+  };
+  vtkSMPThreadLocal<Bucket> Buckets;
+
+  size_t MemoryBytes()
+  {
+    size_t bytes = Pairs.capacity() * 8 + Second.capacity() * 4 + Count.capacity() * 4;
+    for (Bucket& b : Buckets)
+    {
+      bytes += (b.Items.capacity() + b.Moved.capacity() + b.Split.capacity()) * 8 +
+        (b.Bits.capacity() + b.Second.capacity() + b.SplitSecond.capacity()) * 4 + b.Run.capacity() * sizeof(b.Run[0]);
+    }
+    return bytes;
+  }
 };
 
 /** Floats to unsigned integers of the same order; every NaN (whatever its
@@ -45,13 +69,210 @@ inline uint32_t OrderedBits(float f)
   return f != f ? 0xFFFFFFFFu : u ^ (static_cast<uint32_t>(static_cast<int32_t>(u) >> 31) | 0x80000000u);
 }
 
-/** order <- indices 0..n-1 sorted by ascending keys[i] (NaN last).  With
- *  coarse, by the keys' top 22 bits only (two passes; keys within about
- *  1e-4 of each other keep their index order).  If sortedBits is given
- *  (n entries), it receives OrderedBits(keys[order[k]]) at k (equal
- *  exactly where the floats' bits are). */
-inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>& order, RadixSortScratch& scratch,
-  bool coarse = false, uint32_t* sortedBits = nullptr)
+/** Each run of equal bits[] sorted again by second[], stably, moving index[] (and second[]) with it.  The runs are
+ *  found from a mask of the neighbours that tie, 32 at a time (the compare
+ *  vectorizes; its set bits are visited without a branch per key, since a
+ *  run every few keys is common: cells of one sphere); pairs (most runs)
+ *  are swapped without a branch, runs of up to 32 by insertion, longer
+ *  ones by a stable sort. */
+inline void SortTiesInBucket(const uint32_t* bits, float* second, int32_t* index, uint32_t m,
+  std::vector<std::pair<float, int32_t>>& run)
+{
+  uint32_t done = 0;  // the runs that end before this are sorted
+  for (uint32_t k0 = 0; k0 + 1 < m; k0 += 32)
+  {
+    const uint32_t span = std::min<uint32_t>(32, m - 1 - k0);
+    uint32_t tie = 0;
+    for (uint32_t j = 0; j < span; ++j)
+    {
+      tie |= static_cast<uint32_t>(bits[k0 + j] == bits[k0 + j + 1]) << j;
+    }
+    // (Bit j: key k0 + j ties with the next; those of a run sorted already
+    // are cleared.)
+    auto clearBelow = [&](uint32_t end) {
+      tie = end >= k0 + 32 ? 0 : end > k0 ? tie & ~((1u << (end - k0)) - 1) : tie;
+    };
+    clearBelow(done);
+    while (tie)
+    {
+      const uint32_t i = k0 + static_cast<uint32_t>(__builtin_ctz(tie));
+      uint32_t j = i + 2;
+      while (j < m && bits[j] == bits[i])
+      {
+        ++j;
+      }
+      done = j;
+      clearBelow(j);
+      if (j - i == 2)
+      {
+        const bool swap = second[i + 1] < second[i];
+        const int32_t a = index[i], b = index[i + 1];
+        const float sa = second[i], sb = second[i + 1];
+        index[i] = swap ? b : a;
+        index[i + 1] = swap ? a : b;
+        second[i] = swap ? sb : sa;
+        second[i + 1] = swap ? sa : sb;
+        continue;
+      }
+      run.clear();
+      for (uint32_t x = i; x < j; ++x)
+      {
+        run.emplace_back(second[x], index[x]);
+      }
+      if (run.size() > 32)
+      {
+        std::stable_sort(run.begin(), run.end(),
+          [](const std::pair<float, int32_t>& x, const std::pair<float, int32_t>& y) { return x.first < y.first; });
+      }
+      else
+      {
+        for (size_t x = 1; x < run.size(); ++x)
+        {
+          const std::pair<float, int32_t> v = run[x];
+          size_t y = x;
+          for (; y > 0 && v.first < run[y - 1].first; --y)
+          {
+            run[y] = run[y - 1];
+          }
+          run[y] = v;
+        }
+      }
+      for (uint32_t x = i; x < j; ++x)
+      {
+        index[x] = run[x - i].second;
+        second[x] = run[x - i].first;
+      }
+    }
+  }
+}
+
+/** The pairs p[0..m) (one bucket: their keys' bits from width up equal)
+ *  sorted stably by their keys' low width bits (at most 21), the
+ *  indices written to out: insertion for up to 32 keys, else passes of 7
+ *  bits below 2048 keys (the counts' set-up small), of 11 above, on items
+ *  of (those bits, position in the bucket), so that the last pass takes
+ *  each index (and the key and second key, which the ties need)
+ *  from the pairs in cache.  With second, the runs of equal keys are then
+ *  ordered by it. */
+inline void SortBucket(const uint64_t* p, const float* second, uint32_t m, int32_t* out, int width,
+  RadixSortScratch::Bucket& mine)
+{
+  if (m == 0)
+  {
+    return;
+  }
+  if (mine.Items.size() < m)
+  {
+    mine.Items.resize(m);
+    mine.Moved.resize(m);
+  }
+  if (second && mine.Bits.size() < m)
+  {
+    mine.Bits.resize(m);
+    mine.Second.resize(m);
+  }
+  uint64_t* items = mine.Items.data();
+  uint64_t* moved = mine.Moved.data();
+  uint32_t* const bits = mine.Bits.data();
+  float* const secs = mine.Second.data();
+  const uint32_t mask = (1u << width) - 1;  // (width <= 21)
+  auto low = [&](uint64_t v) { return static_cast<uint32_t>(v >> 32) & mask; };
+  auto emit = [&](uint32_t slot, uint64_t item) {
+    const uint32_t x = static_cast<uint32_t>(item);
+    const uint64_t v = p[x];
+    out[slot] = static_cast<int32_t>(static_cast<uint32_t>(v));
+    if (second)
+    {
+      bits[slot] = static_cast<uint32_t>(v >> 32);
+      secs[slot] = second[x];
+    }
+  };
+  if (m <= 32 || width == 0)
+  {
+    for (uint32_t x = 0; x < m; ++x)
+    {
+      const uint64_t v = (static_cast<uint64_t>(low(p[x])) << 32) | x;
+      uint32_t y = x;
+      for (; y > 0 && (v >> 32) < (items[y - 1] >> 32); --y)
+      {
+        items[y] = items[y - 1];
+      }
+      items[y] = v;
+    }
+    for (uint32_t x = 0; x < m; ++x)
+    {
+      emit(x, items[x]);
+    }
+  }
+  else
+  {
+    const int digit = m < 2048 ? 7 : 11, passes = (width + digit - 1) / digit;
+    const uint32_t digitMask = (1u << digit) - 1;
+    uint32_t count[3][2048];
+    for (int q = 0; q < passes; ++q)
+    {
+      std::memset(count[q], 0, sizeof(uint32_t) << digit);
+    }
+    for (uint32_t x = 0; x < m; ++x)
+    {
+      const uint32_t l = low(p[x]);
+      items[x] = (static_cast<uint64_t>(l) << 32) | x;
+      for (int q = 0; q < passes; ++q)
+      {
+        ++count[q][(l >> (q * digit)) & digitMask];
+      }
+    }
+    for (int q = 0; q < passes; ++q)
+    {
+      uint32_t total = 0;
+      for (uint32_t d = 0; d <= digitMask; ++d)
+      {
+        const uint32_t c = count[q][d];
+        count[q][d] = total;
+        total += c;
+      }
+    }
+    for (int q = 0; q + 1 < passes; ++q)
+    {
+      uint32_t* const at = count[q];
+      const int from = 32 + q * digit;
+      for (uint32_t x = 0; x < m; ++x)
+      {
+        const uint64_t v = items[x];
+        moved[at[(v >> from) & digitMask]++] = v;
+      }
+      std::swap(items, moved);
+    }
+    uint32_t* const at = count[passes - 1];
+    const int from = 32 + (passes - 1) * digit;
+    for (uint32_t x = 0; x < m; ++x)
+    {
+      const uint64_t v = items[x];
+      emit(at[(v >> from) & digitMask]++, v);
+    }
+  }
+  if (second)
+  {
+    SortTiesInBucket(bits, secs, out, m, mine.Run);
+  }
+}
+
+/** Buckets of more keys than this are split by their next 8 bits before
+ *  they are sorted: a bucket's pairs, items and moved items (24 bytes a
+ *  key) then fit the 2 MB cache of a core. */
+constexpr uint32_t SplitAbove = 32768;
+
+/** order <- indices 0..n-1 sorted by the keys' top 22 bits (keys within
+ *  about 1e-4 of each other keep their index order; NaN last), stably: two
+ *  passes of 11 bits, least significant first, through memory.  (With only
+ *  22 bits to sort this is faster than the buckets above: ~6 against ~9 ms
+ *  on a million keys, whose buckets each cost a read and a write through
+ *  memory too.)  Every pass's counts come from one read of the keys: pass
+ *  2's chunks are ranges of pass 1's buckets (up to 8, contiguous in its
+ *  output), so an element's chunk there is known from its own first digit.
+ *  The first pass moves (key, index) pairs packed in 64 bits, taking the
+ *  index from the position; the second writes the index alone. */
+inline void RadixSortTop22(const std::vector<float>& keys, std::vector<int32_t>& order, RadixSortScratch& scratch)
 {
   constexpr int buckets = 2048, maxChunks = 8;
   const size_t n = keys.size();
@@ -63,16 +284,12 @@ inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>&
   {
     return;
   }
-  // Bits 0-10, 11-21, 22-31; coarse: 10-20, 21-31.
-  const int passes = coarse ? 2 : 3;
-  const int shift[3] = { coarse ? 10 : 0, coarse ? 21 : 11, 22 };
-  const int bits[3] = { 11, 11, 10 };
+  // Bits 10-20, then 21-31.
+  constexpr int passes = 2;
+  const int shift[2] = { 10, 21 };
+  const int bits[2] = { 11, 11 };
   const size_t chunk = (n + chunks - 1) / chunks;
   scratch.Pairs.resize(n);
-  if (passes == 3)
-  {
-    scratch.Pairs2.resize(n);
-  }
   scratch.Count.assign(static_cast<size_t>(passes) * chunks * buckets, 0);
   uint32_t* const count = scratch.Count.data();
   auto countsOf = [count, chunks](int pass, int c) {
@@ -124,7 +341,7 @@ inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>&
   // Each (chunk, bucket)'s first position: the buckets in order, within a
   // bucket the chunks in order; and where each chunk of the next pass
   // starts (its first bucket's first position, chunk 0's).
-  size_t from[3][maxChunks + 1];
+  size_t from[2][maxChunks + 1];
   for (int p = 0; p < passes; ++p)
   {
     uint32_t sum = 0;
@@ -156,7 +373,6 @@ inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>&
   uint64_t* out = scratch.Pairs.data();
   for (int p = 0; p < passes; ++p)
   {
-    const bool last = p + 1 == passes;
     vtkSMPTools::For(0, chunks, 1, [&](vtkIdType cb, vtkIdType ce) {
       for (vtkIdType c = cb; c < ce; ++c)
       {
@@ -170,140 +386,210 @@ inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>&
             out[at[digit(u, 0)]++] = (static_cast<uint64_t>(u) << 32) | static_cast<uint32_t>(i);
           }
         }
-        else if (!last)
+        else
         {
+          int32_t* const o = order.data();
           for (size_t i = begin; i < end; ++i)
           {
             const uint64_t v = in[i];
-            out[at[digit(static_cast<uint32_t>(v >> 32), p)]++] = v;
-          }
-        }
-        if (last)
-        {
-          // (p > 0: a single pass is never the last.)
-          int32_t* const o = order.data();
-          if (sortedBits)
-          {
-            for (size_t i = begin; i < end; ++i)
-            {
-              const uint64_t v = in[i];
-              const uint32_t u = static_cast<uint32_t>(v >> 32), slot = at[digit(u, p)]++;
-              o[slot] = static_cast<int32_t>(static_cast<uint32_t>(v));
-              sortedBits[slot] = u;
-            }
-          }
-          else
-          {
-            for (size_t i = begin; i < end; ++i)
-            {
-              const uint64_t v = in[i];
-              o[at[digit(static_cast<uint32_t>(v >> 32), p)]++] = static_cast<int32_t>(static_cast<uint32_t>(v));
-            }
+            o[at[digit(static_cast<uint32_t>(v >> 32), p)]++] = static_cast<int32_t>(static_cast<uint32_t>(v));
           }
         }
       }
     });
     in = out;
-    out = out == scratch.Pairs.data() ? scratch.Pairs2.data() : scratch.Pairs.data();
   }
 }
 
-/** After a sort that returned sortedBits: each run of equal bits (up to
- *  `last` inclusive; runs beyond it keep their order) sorted again by
- *  secondary[order[k]], stably.  The runs that start in each chunk of
- *  65536 entries, in parallel: first found (16 neighbours compared at a
- *  time, which vectorizes: most have no tie), then sorted; pairs (most
- *  runs) without a branch, insertion for runs of up to 32, a stable sort
- *  beyond. */
-inline void SortTies(const uint32_t* sortedBits, std::vector<int32_t>& order, const float* secondary, uint32_t last)
+
+/** order <- indices 0..n-1 sorted by ascending keys[i] (NaN last),
+ *  stably.  With coarse, by the keys' top 22 bits only (keys within about
+ *  1e-4 of each other keep their index order).  With second (not coarse),
+ *  each run of equal keys but NaN's is ordered by second[i], stably. */
+inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>& order, RadixSortScratch& scratch,
+  bool coarse = false, const float* second = nullptr)
 {
-  const vtkIdType n = static_cast<vtkIdType>(order.size());
-  const vtkIdType chunk = 65536;
-  int32_t* const slots = order.data();
-  vtkSMPTools::For(0, (n + chunk - 1) / chunk, [&](vtkIdType cb, vtkIdType ce) {
-    std::vector<std::pair<float, int32_t>> run;
+  // The top digit is 11 bits of the keys' offset from the least, from as
+  // low a bit as spans them all (a view's distances lie in a binade or two,
+  // whose top 11 bits would make a few huge buckets); NaN has a bucket of
+  // its own, after them.
+  constexpr int topBits = 11, buckets = 1 << topBits, nan = buckets;
+  constexpr uint32_t nanBits = 0xFFFFFFFFu;
+  const size_t n = keys.size();
+  const float* const key = keys.data();
+  order.resize(n);
+  if (n == 0)
+  {
+    return;
+  }
+  if (coarse)
+  {
+    RadixSortTop22(keys, order, scratch);
+    return;
+  }
+  // (Small inputs in one chunk: the counts' set-up would outweigh them.)
+  const int chunks = n < 65536 ? 1 : 8;
+  const size_t chunk = (n + chunks - 1) / chunks;
+  uint32_t least[8], most[8];
+  vtkSMPTools::For(0, chunks, 1, [&](vtkIdType cb, vtkIdType ce) {
     for (vtkIdType c = cb; c < ce; ++c)
     {
-      // (A run that starts before this chunk is its own chunk's.)
-      vtkIdType k = c * chunk;
-      const vtkIdType end = std::min(n, (c + 1) * chunk);
-      while (k > 0 && k < end && sortedBits[k] == sortedBits[k - 1])
+      uint32_t lo = nanBits, hi = 0;
+      const size_t end = std::min(n, static_cast<size_t>(c + 1) * chunk);
+      for (size_t i = static_cast<size_t>(c) * chunk; i < end; ++i)
       {
-        ++k;
+        const uint32_t u = OrderedBits(key[i]);
+        const uint32_t k = u == nanBits ? 0 : u;  // (NaN: no part in the range)
+        lo = std::min(lo, u);
+        hi = std::max(hi, k);
       }
-      while (k < end)
+      least[c] = lo;
+      most[c] = hi;
+    }
+  });
+  uint32_t lo = nanBits, hi = 0;
+  for (int c = 0; c < chunks; ++c)
+  {
+    lo = std::min(lo, least[c]);
+    hi = std::max(hi, most[c]);
+  }
+  hi = std::max(hi, lo);  // (all NaN)
+  int shift = 0;
+  while (((hi - lo) >> shift) >= static_cast<uint32_t>(buckets))
+  {
+    ++shift;
+  }
+  // Relative keys u - lo, their digit above `shift` bits.
+  auto relative = [lo](uint32_t u) { return u - lo; };
+  auto bucketOf = [&](uint32_t u) { return u == nanBits ? static_cast<uint32_t>(nan) : relative(u) >> shift; };
+
+  constexpr int slots = buckets + 1;
+  scratch.Pairs.resize(n);
+  scratch.Second.resize(second ? n : 0);
+  scratch.Count.assign(static_cast<size_t>(chunks) * slots + slots + 1, 0);
+  uint32_t* const count = scratch.Count.data();
+  uint32_t* const start = count + static_cast<size_t>(chunks) * slots;
+  vtkSMPTools::For(0, chunks, 1, [&](vtkIdType cb, vtkIdType ce) {
+    for (vtkIdType c = cb; c < ce; ++c)
+    {
+      uint32_t* const h = count + c * slots;
+      const size_t end = std::min(n, static_cast<size_t>(c + 1) * chunk);
+      for (size_t i = static_cast<size_t>(c) * chunk; i < end; ++i)
       {
-        for (; k + 16 < n && k < end; k += 16)
+        ++h[bucketOf(OrderedBits(key[i]))];
+      }
+    }
+  });
+  // Each (chunk, bucket)'s first position: the buckets in order, within a
+  // bucket the chunks in order.
+  uint32_t sum = 0;
+  for (int b = 0; b < slots; ++b)
+  {
+    start[b] = sum;
+    for (int c = 0; c < chunks; ++c)
+    {
+      uint32_t& v = count[static_cast<size_t>(c) * slots + b];
+      const uint32_t here = v;
+      v = sum;
+      sum += here;
+    }
+  }
+  start[slots] = sum;
+  uint64_t* const pairs = scratch.Pairs.data();
+  float* const seconds = scratch.Second.data();
+  vtkSMPTools::For(0, chunks, 1, [&](vtkIdType cb, vtkIdType ce) {
+    for (vtkIdType c = cb; c < ce; ++c)
+    {
+      uint32_t* const at = count + c * slots;
+      const size_t end = std::min(n, static_cast<size_t>(c + 1) * chunk);
+      for (size_t i = static_cast<size_t>(c) * chunk; i < end; ++i)
+      {
+        const uint32_t u = OrderedBits(key[i]);
+        const uint32_t slot = at[bucketOf(u)]++;
+        pairs[slot] = (static_cast<uint64_t>(relative(u)) << 32) | static_cast<uint32_t>(i);
+        if (second)
         {
-          unsigned tie = 0;
-          for (int j = 0; j < 16; ++j)
-          {
-            tie |= sortedBits[k + j] == sortedBits[k + j + 1];
-          }
-          if (tie)
-          {
-            break;
-          }
-        }
-        for (; k < end && k + 1 < n && sortedBits[k] != sortedBits[k + 1]; ++k)
-        {
-        }
-        if (k >= end || k + 1 >= n)
-        {
-          break;
-        }
-        vtkIdType j = k + 2;
-        while (j < n && sortedBits[j] == sortedBits[k])
-        {
-          ++j;
-        }
-        const vtkIdType i = k;
-        k = j;
-        if (sortedBits[i] > last)
-        {
-          continue;
-        }
-        if (j - i == 2)
-        {
-          // (Most runs: a pair, swapped without a branch.)
-          const int32_t a = slots[i], b = slots[i + 1];
-          const bool swap = secondary[b] < secondary[a];
-          slots[i] = swap ? b : a;
-          slots[i + 1] = swap ? a : b;
-          continue;
-        }
-        run.clear();
-        for (vtkIdType x = i; x < j; ++x)
-        {
-          run.emplace_back(secondary[slots[x]], slots[x]);
-        }
-        if (run.size() > 32)
-        {
-          std::stable_sort(run.begin(), run.end(),
-            [](const std::pair<float, int32_t>& x, const std::pair<float, int32_t>& y) { return x.first < y.first; });
-        }
-        else
-        {
-          for (size_t x = 1; x < run.size(); ++x)
-          {
-            const std::pair<float, int32_t> v = run[x];
-            size_t y = x;
-            for (; y > 0 && v.first < run[y - 1].first; --y)
-            {
-              run[y] = run[y - 1];
-            }
-            run[y] = v;
-          }
-        }
-        for (vtkIdType x = i; x < j; ++x)
-        {
-          slots[x] = run[x - i].second;
+          seconds[slot] = second[i];
         }
       }
     }
   });
-}
 
+  // Each bucket by its relative keys' low `shift` bits (NaN's in index
+  // order).  A bucket too large for the cache is split by its next 8 bits
+  // first.
+  // The buckets go to the threads in 32 runs of about as many keys (one
+  // task a bucket: the task overhead made two threads slower than one).
+  int32_t* const o = order.data();
+  constexpr int runs = 32;
+  int first[runs + 1];
+  for (int r = 0, b = 0; r <= runs; ++r)
+  {
+    const uint64_t target = static_cast<uint64_t>(n) * r / runs;
+    while (b < slots && start[b] < target)
+    {
+      ++b;
+    }
+    first[r] = r == runs ? slots : b;
+  }
+  vtkSMPTools::For(0, runs, 1, [&](vtkIdType rb, vtkIdType re) {
+    RadixSortScratch::Bucket& mine = scratch.Buckets.Local();
+    for (int b = first[rb]; b < first[re]; ++b)
+    {
+      const uint32_t s = start[b], m = start[b + 1] - s;
+      if (b == nan)
+      {
+        for (uint32_t x = 0; x < m; ++x)
+        {
+          o[s + x] = static_cast<int32_t>(static_cast<uint32_t>(pairs[s + x]));
+        }
+        continue;
+      }
+      const float* const sec = second ? seconds + s : nullptr;
+      constexpr int splitBits = 8;
+      if (m <= SplitAbove || shift <= splitBits)
+      {
+        SortBucket(pairs + s, sec, m, o + s, shift, mine);
+        continue;
+      }
+      const int splitShift = shift - splitBits;
+      constexpr uint32_t splitMask = (1u << splitBits) - 1;
+      uint32_t at[(1 << splitBits) + 1] = {};
+      for (uint32_t x = 0; x < m; ++x)
+      {
+        ++at[((pairs[s + x] >> (32 + splitShift)) & splitMask) + 1];
+      }
+      for (int d = 0; d < (1 << splitBits); ++d)
+      {
+        at[d + 1] += at[d];
+      }
+      uint32_t from[(1 << splitBits) + 1];
+      std::copy(at, at + (1 << splitBits) + 1, from);
+      mine.Split.resize(std::max<size_t>(mine.Split.size(), m));
+      if (sec)
+      {
+        mine.SplitSecond.resize(std::max<size_t>(mine.SplitSecond.size(), m));
+      }
+      uint64_t* const split = mine.Split.data();
+      float* const splitSecond = mine.SplitSecond.data();
+      for (uint32_t x = 0; x < m; ++x)
+      {
+        const uint64_t v = pairs[s + x];
+        const uint32_t slot = at[(v >> (32 + splitShift)) & splitMask]++;
+        split[slot] = v;
+        if (sec)
+        {
+          splitSecond[slot] = sec[x];
+        }
+      }
+      for (int d = 0; d < (1 << splitBits); ++d)
+      {
+        const uint32_t ss = from[d];
+        SortBucket(split + ss, sec ? splitSecond + ss : nullptr, from[d + 1] - ss, o + s + ss, splitShift, mine);
+      }
+    }
+  });
+}
 }
 
 #endif

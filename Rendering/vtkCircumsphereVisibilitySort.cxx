@@ -97,17 +97,13 @@ void vtkCircumsphereVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& me
   // each computed from its own points, then differ by the spheres'
   // rounding alone: an order as good as any for true ties.)
   ComputeKeys(mesh, view, this->Keys, &this->Residuals);
-  const vtkIdType n = mesh.NumberOfTets;
-  this->SortedBits.resize(n);
-  tetflow::RadixSortByKey(this->Keys, frontToBack, *this->RadixScratch, false, this->SortedBits.data());
-  // (NaN keys, last, have no order to refine: above +inf's bits.)
-  tetflow::SortTies(this->SortedBits.data(), frontToBack, this->Residuals.data(), tetflow::OrderedBits(INFINITY));
+  tetflow::RadixSortByKey(this->Keys, frontToBack, *this->RadixScratch, false, this->Residuals.data());
   this->NumberOfCycleBreaks = 0;
 }
 
 size_t vtkCircumsphereVisibilitySort::MemoryBytes() const
 {
-  size_t bytes = this->Superclass::MemoryBytes() + tetflow::VectorBytes(this->Keys, this->Residuals, this->SortedBits);
+  size_t bytes = this->Superclass::MemoryBytes() + tetflow::VectorBytes(this->Keys, this->Residuals);
   return bytes;
 }
 

@@ -48,10 +48,8 @@ protected:
   ~vtkCircumsphereVisibilitySort() override = default;
 
 private:
-  // Per cell its key and the key's rounding residual; the keys in the
-  // order found (as RadixSortByKey's ordered bits).
+  // Per cell its key and the key's rounding residual.
   std::vector<float> Keys, Residuals;
-  std::vector<uint32_t> SortedBits;
   vtkCircumsphereVisibilitySort(const vtkCircumsphereVisibilitySort&) = delete;
   void operator=(const vtkCircumsphereVisibilitySort&) = delete;
 };

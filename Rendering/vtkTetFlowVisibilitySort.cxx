@@ -120,8 +120,7 @@ vtkIdType vtkTetFlowVisibilitySort::WaitForOrder(vtkIdType have) const
 
 size_t vtkTetFlowVisibilitySort::MemoryBytes() const
 {
-  const tetflow::RadixSortScratch& r = *this->RadixScratch;
-  return tetflow::VectorBytes(r.Pairs, r.Pairs2, r.Count, this->Order) + this->Mesh->MemoryBytes();
+  return this->RadixScratch->MemoryBytes() + tetflow::VectorBytes(this->Order) + this->Mesh->MemoryBytes();
 }
 
 void vtkTetFlowVisibilitySort::PrintSelf(ostream& os, vtkIndent indent)

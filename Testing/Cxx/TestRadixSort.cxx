@@ -7,8 +7,10 @@
 // over the whole float range, few distinct values (long runs of ties),
 // a narrow range (the bulk of a view's power distances: only low bits
 // differ), and special values; every case in both modes, twice over with
-// one scratch (the buffers are reused).  And SortTies, the refinement of
-// the runs of equal keys by a second key.
+// one scratch (the buffers are reused).  And, in full mode, the same with
+// a second key, which must order each run of equal keys but NaN's (the
+// circumscribing-sphere sort's rounding residuals): buckets of a few keys
+// (insertion), of hundreds (passes of 7 bits) and of thousands (of 11).
 #include "tetflowRadixSort.h"
 
 #include <algorithm>
@@ -39,6 +41,19 @@ std::vector<int32_t> Reference(const std::vector<float>& keys, bool coarse)
     const uint32_t ka = OrderedBits(keys[a]) >> (coarse ? 10 : 0);
     const uint32_t kb = OrderedBits(keys[b]) >> (coarse ? 10 : 0);
     return ka < kb;
+  });
+  return order;
+}
+
+// With a second key: runs of equal keys (but NaN's) by it, then by index.
+std::vector<int32_t> Reference(const std::vector<float>& keys, const std::vector<float>& second)
+{
+  std::vector<int32_t> order(keys.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int32_t a, int32_t b) {
+    const uint32_t ka = OrderedBits(keys[a]), kb = OrderedBits(keys[b]);
+    const bool nan = ka == 0xFFFFFFFFu;
+    return ka != kb ? ka < kb : (!nan && second[a] < second[b]);
   });
   return order;
 }
@@ -109,30 +124,31 @@ int main()
               coarse ? "coarse" : "full");
             ++failures;
           }
-          // With the keys' bits in the order found.
-          std::vector<uint32_t> bits(n);
-          std::vector<int32_t> withBits;
-          tetflow::RadixSortByKey(keys, withBits, scratch, coarse, bits.data());
-          bool same = withBits == order;
-          for (size_t k = 0; same && k < n; ++k)
+          if (coarse)
           {
-            same = bits[k] == OrderedBits(keys[order[k]]);
+            continue;
           }
-          ++cases;
-          if (!same)
+          // With a second key in few values, so that it ties as well.
+          std::vector<float> second(n);
+          for (float& v : second)
           {
-            std::printf("FAIL: n = %zu, keys of kind %d, %s: the sorted bits wrong\n", n, kind,
-              coarse ? "coarse" : "full");
+            v = static_cast<float>(random() % 5) * 0.25f;
+          }
+          std::vector<int32_t> bySecond;
+          tetflow::RadixSortByKey(keys, bySecond, scratch, false, second.data());
+          ++cases;
+          if (bySecond != Reference(keys, second))
+          {
+            std::printf("FAIL: n = %zu, keys of kind %d: not the stable order by key and second key\n", n, kind);
             ++failures;
           }
         }
       }
     }
   }
-  // SortTies after a sort with the bits (the circumscribing-sphere sort's
-  // refinement): the order must be the stable one by (key, secondary), for
-  // keys with short runs of ties, long ones (over 32) and runs across the
-  // chunks of 65536, NaN's run left as it is.
+  // Ties by the second key where runs are short (pairs), long (over 32)
+  // or rare (most blocks of 16 neighbours without one), NaN's run left in
+  // index order.
   for (size_t n : { size_t(3), size_t(70000), size_t(200003) })
   {
     // (0.01: ties rare, most blocks of 16 neighbours without one.)
@@ -151,16 +167,8 @@ int main()
         }
       }
       std::vector<int32_t> order;
-      std::vector<uint32_t> bits(n);
-      tetflow::RadixSortByKey(keys, order, scratch, false, bits.data());
-      tetflow::SortTies(bits.data(), order, secondary.data(), OrderedBits(std::numeric_limits<float>::infinity()));
-      std::vector<int32_t> reference(n);
-      std::iota(reference.begin(), reference.end(), 0);
-      std::stable_sort(reference.begin(), reference.end(), [&](int32_t a, int32_t b) {
-        const uint32_t ka = OrderedBits(keys[a]), kb = OrderedBits(keys[b]);
-        const bool nan = ka == 0xFFFFFFFFu;  // (NaN's run: by index)
-        return ka != kb ? ka < kb : (!nan && secondary[a] < secondary[b]);
-      });
+      tetflow::RadixSortByKey(keys, order, scratch, false, secondary.data());
+      const std::vector<int32_t> reference = Reference(keys, secondary);
       ++cases;
       if (order != reference)
       {
