@@ -4,7 +4,7 @@
 // rounding residuals) in the same call.
 //
 // Most significant digit first: one pass through memory scatters (key,
-// index) pairs by an 11-bit top digit (fixed chunks in parallel, each
+// index) pairs by a 13-bit top digit (fixed chunks in parallel, each
 // chunk's elements after the chunks' before it in every bucket: the stable
 // order whatever the number of threads); then each bucket (a few hundred
 // to a few thousand keys, in cache) is sorted by its low bits on its own,
@@ -40,7 +40,7 @@ struct RadixSortScratch
   struct Bucket
   {
     std::vector<uint64_t> Items, Moved;  // (low bits << 32) | position in the bucket
-    std::vector<uint32_t> Bits;          // the sorted keys' bits
+    std::vector<uint32_t> Tie;           // the positions that tie with the one before
     std::vector<float> Second;           // the sorted keys' second keys
     std::vector<std::pair<float, int32_t>> Run;
     std::vector<uint64_t> Split;     // a large bucket's pairs by the next 8 bits
@@ -54,7 +54,7 @@ struct RadixSortScratch
     for (Bucket& b : Buckets)
     {
       bytes += (b.Items.capacity() + b.Moved.capacity() + b.Split.capacity()) * 8 +
-        (b.Bits.capacity() + b.Second.capacity() + b.SplitSecond.capacity()) * 4 + b.Run.capacity() * sizeof(b.Run[0]);
+        (b.Tie.capacity() + b.Second.capacity() + b.SplitSecond.capacity()) * 4 + b.Run.capacity() * sizeof(b.Run[0]);
     }
     return bytes;
   }
@@ -69,90 +69,98 @@ inline uint32_t OrderedBits(float f)
   return f != f ? 0xFFFFFFFFu : u ^ (static_cast<uint32_t>(static_cast<int32_t>(u) >> 31) | 0x80000000u);
 }
 
-/** Each run of equal bits[] sorted again by second[], stably, moving index[] (and second[]) with it.  The runs are
- *  found from a mask of the neighbours that tie, 32 at a time (the compare
- *  vectorizes; its set bits are visited without a branch per key, since a
- *  run every few keys is common: cells of one sphere); pairs (most runs)
- *  are swapped without a branch, runs of up to 32 by insertion, longer
- *  ones by a stable sort. */
-inline void SortTiesInBucket(const uint32_t* bits, float* second, int32_t* index, uint32_t m,
+/** The least and most OrderedBits of keys but NaN (Least > Most: none). */
+struct KeyBitsRange
+{
+  uint32_t Least = 0xFFFFFFFFu, Most = 0;
+
+  void Add(const float* begin, const float* end)
+  {
+    uint32_t lo = Least, hi = Most;
+    for (const float* k = begin; k < end; ++k)
+    {
+      const uint32_t u = OrderedBits(*k);
+      lo = std::min(lo, u);                   // (NaN's bits are above all)
+      hi = std::max(hi, u == 0xFFFFFFFFu ? 0 : u);
+    }
+    Least = lo;
+    Most = hi;
+  }
+  void Add(const KeyBitsRange& other)
+  {
+    Least = std::min(Least, other.Least);
+    Most = std::max(Most, other.Most);
+  }
+};
+
+/** The runs of equal keys in a sorted bucket sorted again by second[],
+ *  stably, moving index[] (and second[]) with them.  tie[0..ties) lists,
+ *  in order, each position whose key equals the one before (so a run of
+ *  r keys is r - 1 consecutive positions): pairs (most runs) are swapped
+ *  without a branch, runs of up to 32 sorted by insertion, longer ones by
+ *  a stable sort. */
+inline void SortTiesInBucket(const uint32_t* tie, uint32_t ties, float* second, int32_t* index,
   std::vector<std::pair<float, int32_t>>& run)
 {
-  uint32_t done = 0;  // the runs that end before this are sorted
-  for (uint32_t k0 = 0; k0 + 1 < m; k0 += 32)
+  for (uint32_t t = 0; t < ties;)
   {
-    const uint32_t span = std::min<uint32_t>(32, m - 1 - k0);
-    uint32_t tie = 0;
-    for (uint32_t j = 0; j < span; ++j)
+    const uint32_t i = tie[t] - 1;
+    uint32_t u = t + 1;
+    while (u < ties && tie[u] == tie[u - 1] + 1)
     {
-      tie |= static_cast<uint32_t>(bits[k0 + j] == bits[k0 + j + 1]) << j;
+      ++u;
     }
-    // (Bit j: key k0 + j ties with the next; those of a run sorted already
-    // are cleared.)
-    auto clearBelow = [&](uint32_t end) {
-      tie = end >= k0 + 32 ? 0 : end > k0 ? tie & ~((1u << (end - k0)) - 1) : tie;
-    };
-    clearBelow(done);
-    while (tie)
+    const uint32_t j = tie[u - 1] + 1;  // the run is [i, j)
+    t = u;
+    if (j - i == 2)
     {
-      const uint32_t i = k0 + static_cast<uint32_t>(__builtin_ctz(tie));
-      uint32_t j = i + 2;
-      while (j < m && bits[j] == bits[i])
+      const bool swap = second[i + 1] < second[i];
+      const int32_t a = index[i], b = index[i + 1];
+      const float sa = second[i], sb = second[i + 1];
+      index[i] = swap ? b : a;
+      index[i + 1] = swap ? a : b;
+      second[i] = swap ? sb : sa;
+      second[i + 1] = swap ? sa : sb;
+      continue;
+    }
+    run.clear();
+    for (uint32_t x = i; x < j; ++x)
+    {
+      run.emplace_back(second[x], index[x]);
+    }
+    if (run.size() > 32)
+    {
+      std::stable_sort(run.begin(), run.end(),
+        [](const std::pair<float, int32_t>& x, const std::pair<float, int32_t>& y) { return x.first < y.first; });
+    }
+    else
+    {
+      for (size_t x = 1; x < run.size(); ++x)
       {
-        ++j;
-      }
-      done = j;
-      clearBelow(j);
-      if (j - i == 2)
-      {
-        const bool swap = second[i + 1] < second[i];
-        const int32_t a = index[i], b = index[i + 1];
-        const float sa = second[i], sb = second[i + 1];
-        index[i] = swap ? b : a;
-        index[i + 1] = swap ? a : b;
-        second[i] = swap ? sb : sa;
-        second[i + 1] = swap ? sa : sb;
-        continue;
-      }
-      run.clear();
-      for (uint32_t x = i; x < j; ++x)
-      {
-        run.emplace_back(second[x], index[x]);
-      }
-      if (run.size() > 32)
-      {
-        std::stable_sort(run.begin(), run.end(),
-          [](const std::pair<float, int32_t>& x, const std::pair<float, int32_t>& y) { return x.first < y.first; });
-      }
-      else
-      {
-        for (size_t x = 1; x < run.size(); ++x)
+        const std::pair<float, int32_t> v = run[x];
+        size_t y = x;
+        for (; y > 0 && v.first < run[y - 1].first; --y)
         {
-          const std::pair<float, int32_t> v = run[x];
-          size_t y = x;
-          for (; y > 0 && v.first < run[y - 1].first; --y)
-          {
-            run[y] = run[y - 1];
-          }
-          run[y] = v;
+          run[y] = run[y - 1];
         }
+        run[y] = v;
       }
-      for (uint32_t x = i; x < j; ++x)
-      {
-        index[x] = run[x - i].second;
-        second[x] = run[x - i].first;
-      }
+    }
+    for (uint32_t x = i; x < j; ++x)
+    {
+      index[x] = run[x - i].second;
+      second[x] = run[x - i].first;
     }
   }
 }
 
 /** The pairs p[0..m) (one bucket: their keys' bits from width up equal)
- *  sorted stably by their keys' low width bits (at most 21), the
+ *  sorted stably by their keys' low width bits (at most 19), the
  *  indices written to out: insertion for up to 32 keys, else passes of 7
  *  bits below 2048 keys (the counts' set-up small), of 11 above, on items
  *  of (those bits, position in the bucket), so that the last pass takes
- *  each index (and the key and second key, which the ties need)
- *  from the pairs in cache.  With second, the runs of equal keys are then
+ *  each index (and the second key, which the ties need) from the pairs in
+ *  cache.  With second, the runs of equal keys are then
  *  ordered by it. */
 inline void SortBucket(const uint64_t* p, const float* second, uint32_t m, int32_t* out, int width,
   RadixSortScratch::Bucket& mine)
@@ -166,25 +174,29 @@ inline void SortBucket(const uint64_t* p, const float* second, uint32_t m, int32
     mine.Items.resize(m);
     mine.Moved.resize(m);
   }
-  if (second && mine.Bits.size() < m)
+  if (second && mine.Tie.size() < m)
   {
-    mine.Bits.resize(m);
+    mine.Tie.resize(m);
     mine.Second.resize(m);
   }
   uint64_t* items = mine.Items.data();
   uint64_t* moved = mine.Moved.data();
-  uint32_t* const bits = mine.Bits.data();
+  uint32_t* const tie = mine.Tie.data();
   float* const secs = mine.Second.data();
-  const uint32_t mask = (1u << width) - 1;  // (width <= 21)
+  const uint32_t mask = (1u << width) - 1;  // (width <= 19)
   auto low = [&](uint64_t v) { return static_cast<uint32_t>(v >> 32) & mask; };
-  auto emit = [&](uint32_t slot, uint64_t item) {
+  // The sorted items in order: each index (and second key) taken from the
+  // pairs in cache, and the positions whose key ties with the one before
+  // listed without a branch.
+  uint32_t ties = 0;
+  auto emit = [&](uint32_t slot, uint64_t item, uint64_t before) {
     const uint32_t x = static_cast<uint32_t>(item);
-    const uint64_t v = p[x];
-    out[slot] = static_cast<int32_t>(static_cast<uint32_t>(v));
+    out[slot] = static_cast<int32_t>(static_cast<uint32_t>(p[x]));
     if (second)
     {
-      bits[slot] = static_cast<uint32_t>(v >> 32);
       secs[slot] = second[x];
+      tie[ties] = slot;
+      ties += (item >> 32) == (before >> 32);
     }
   };
   if (m <= 32 || width == 0)
@@ -201,7 +213,7 @@ inline void SortBucket(const uint64_t* p, const float* second, uint32_t m, int32
     }
     for (uint32_t x = 0; x < m; ++x)
     {
-      emit(x, items[x]);
+      emit(x, items[x], x ? items[x - 1] : ~items[0]);
     }
   }
   else
@@ -232,7 +244,7 @@ inline void SortBucket(const uint64_t* p, const float* second, uint32_t m, int32
         total += c;
       }
     }
-    for (int q = 0; q + 1 < passes; ++q)
+    for (int q = 0; q < passes; ++q)
     {
       uint32_t* const at = count[q];
       const int from = 32 + q * digit;
@@ -243,17 +255,16 @@ inline void SortBucket(const uint64_t* p, const float* second, uint32_t m, int32
       }
       std::swap(items, moved);
     }
-    uint32_t* const at = count[passes - 1];
-    const int from = 32 + (passes - 1) * digit;
+    // (Written in order: the output's lines are not in cache, and stores
+    // scattered over them stall on their fills.)
     for (uint32_t x = 0; x < m; ++x)
     {
-      const uint64_t v = items[x];
-      emit(at[(v >> from) & digitMask]++, v);
+      emit(x, items[x], x ? items[x - 1] : ~items[0]);
     }
   }
   if (second)
   {
-    SortTiesInBucket(bits, secs, out, m, mine.Run);
+    SortTiesInBucket(tie, ties, secs, out, mine.Run);
   }
 }
 
@@ -405,15 +416,18 @@ inline void RadixSortTop22(const std::vector<float>& keys, std::vector<int32_t>&
 /** order <- indices 0..n-1 sorted by ascending keys[i] (NaN last),
  *  stably.  With coarse, by the keys' top 22 bits only (keys within about
  *  1e-4 of each other keep their index order).  With second (not coarse),
- *  each run of equal keys but NaN's is ordered by second[i], stably. */
+ *  each run of equal keys but NaN's is ordered by second[i], stably.
+ *  given, if the caller found it while making the keys, holds the keys'
+ *  range (or a wider one); it saves a read of them. */
 inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>& order, RadixSortScratch& scratch,
-  bool coarse = false, const float* second = nullptr)
+  bool coarse = false, const float* second = nullptr, const KeyBitsRange* given = nullptr)
 {
-  // The top digit is 11 bits of the keys' offset from the least, from as
+  // The top digit is 13 bits of the keys' offset from the least, from as
   // low a bit as spans them all (a view's distances lie in a binade or two,
-  // whose top 11 bits would make a few huge buckets); NaN has a bucket of
-  // its own, after them.
-  constexpr int topBits = 11, buckets = 1 << topBits, nan = buckets;
+  // whose top bits would make a few huge buckets); NaN has a bucket of its
+  // own, after them.  (13 bits against 11, 12 and 14: -12 %, -5 % and -8 %
+  // on a million power distances, -5 % on distances.)
+  constexpr int topBits = 13, buckets = 1 << topBits, nan = buckets;
   constexpr uint32_t nanBits = 0xFFFFFFFFu;
   const size_t n = keys.size();
   const float* const key = keys.data();
@@ -430,30 +444,26 @@ inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>&
   // (Small inputs in one chunk: the counts' set-up would outweigh them.)
   const int chunks = n < 65536 ? 1 : 8;
   const size_t chunk = (n + chunks - 1) / chunks;
-  uint32_t least[8], most[8];
-  vtkSMPTools::For(0, chunks, 1, [&](vtkIdType cb, vtkIdType ce) {
-    for (vtkIdType c = cb; c < ce; ++c)
-    {
-      uint32_t lo = nanBits, hi = 0;
-      const size_t end = std::min(n, static_cast<size_t>(c + 1) * chunk);
-      for (size_t i = static_cast<size_t>(c) * chunk; i < end; ++i)
-      {
-        const uint32_t u = OrderedBits(key[i]);
-        const uint32_t k = u == nanBits ? 0 : u;  // (NaN: no part in the range)
-        lo = std::min(lo, u);
-        hi = std::max(hi, k);
-      }
-      least[c] = lo;
-      most[c] = hi;
-    }
-  });
-  uint32_t lo = nanBits, hi = 0;
-  for (int c = 0; c < chunks; ++c)
+  KeyBitsRange range;
+  if (given)
   {
-    lo = std::min(lo, least[c]);
-    hi = std::max(hi, most[c]);
+    range = *given;
   }
-  hi = std::max(hi, lo);  // (all NaN)
+  else
+  {
+    KeyBitsRange part[8];
+    vtkSMPTools::For(0, chunks, 1, [&](vtkIdType cb, vtkIdType ce) {
+      for (vtkIdType c = cb; c < ce; ++c)
+      {
+        part[c].Add(key + static_cast<size_t>(c) * chunk, key + std::min(n, static_cast<size_t>(c + 1) * chunk));
+      }
+    });
+    for (int c = 0; c < chunks; ++c)
+    {
+      range.Add(part[c]);
+    }
+  }
+  const uint32_t lo = range.Least, hi = std::max(range.Most, lo);  // (all NaN: lo > Most)
   int shift = 0;
   while (((hi - lo) >> shift) >= static_cast<uint32_t>(buckets))
   {

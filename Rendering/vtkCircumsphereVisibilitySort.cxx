@@ -3,6 +3,7 @@
 #include "tetflowRadixSort.h"
 
 #include "vtkObjectFactory.h"
+#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 
 #include <algorithm>
@@ -56,7 +57,7 @@ double KeyOffset(const tetflow::PreparedMesh& mesh, const tetflow::ViewPoint& vi
 }
 
 void vtkCircumsphereVisibilitySort::ComputeKeys(const tetflow::PreparedMesh& mesh, const tetflow::ViewPoint& view,
-  std::vector<float>& keys, std::vector<float>* residuals)
+  std::vector<float>& keys, std::vector<float>* residuals, tetflow::KeyBitsRange* range)
 {
   keys.resize(mesh.NumberOfTets);
   float* rest = nullptr;
@@ -67,6 +68,7 @@ void vtkCircumsphereVisibilitySort::ComputeKeys(const tetflow::PreparedMesh& mes
   }
   const double* spheres = mesh.Circumspheres().data();
   const double offset = rest ? KeyOffset(mesh, view) : 0.0;
+  vtkSMPThreadLocal<tetflow::KeyBitsRange> ranges;
   vtkSMPTools::For(0, mesh.NumberOfTets, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType t = begin; t < end; ++t)
     {
@@ -80,7 +82,20 @@ void vtkCircumsphereVisibilitySort::ComputeKeys(const tetflow::PreparedMesh& mes
         rest[t] = std::isfinite(f) ? static_cast<float>(d - static_cast<double>(f)) : 0.0f;
       }
     }
+    if (range)
+    {
+      // (The keys just written, still in cache.)
+      ranges.Local().Add(keys.data() + begin, keys.data() + end);
+    }
   });
+  if (range)
+  {
+    *range = tetflow::KeyBitsRange();
+    for (const tetflow::KeyBitsRange& r : ranges)
+    {
+      range->Add(r);
+    }
+  }
 }
 
 void vtkCircumsphereVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& mesh,
@@ -96,8 +111,9 @@ void vtkCircumsphereVisibilitySort::ComputeOrder(const tetflow::PreparedMesh& me
   // enough to misorder pixels by 1e-4 otherwise.  (Cells of one sphere,
   // each computed from its own points, then differ by the spheres'
   // rounding alone: an order as good as any for true ties.)
-  ComputeKeys(mesh, view, this->Keys, &this->Residuals);
-  tetflow::RadixSortByKey(this->Keys, frontToBack, *this->RadixScratch, false, this->Residuals.data());
+  tetflow::KeyBitsRange range;
+  ComputeKeys(mesh, view, this->Keys, &this->Residuals, &range);
+  tetflow::RadixSortByKey(this->Keys, frontToBack, *this->RadixScratch, false, this->Residuals.data(), &range);
   this->NumberOfCycleBreaks = 0;
 }
 

@@ -39,9 +39,10 @@ public:
    *  residuals, the keys less an offset chosen from a sample (the median,
    *  which gives the keys around it the finest steps), and each key's
    *  rounding residual (the double key less the float one), which orders
-   *  keys that tie in float. */
+   *  keys that tie in float; with range, the keys' range for the radix
+   *  sort. */
   static void ComputeKeys(const tetflow::PreparedMesh& mesh, const tetflow::ViewPoint& view,
-    std::vector<float>& keys, std::vector<float>* residuals = nullptr);
+    std::vector<float>& keys, std::vector<float>* residuals = nullptr, tetflow::KeyBitsRange* range = nullptr);
 
 protected:
   vtkCircumsphereVisibilitySort() = default;

@@ -28,6 +28,7 @@ class vtkIdTypeArray;
 
 namespace tetflow
 {
+struct KeyBitsRange;
 struct PreparedMesh;
 struct RadixSortScratch;
 

@@ -10,7 +10,9 @@
 // one scratch (the buffers are reused).  And, in full mode, the same with
 // a second key, which must order each run of equal keys but NaN's (the
 // circumscribing-sphere sort's rounding residuals): buckets of a few keys
-// (insertion), of hundreds (passes of 7 bits) and of thousands (of 11).
+// (insertion), of hundreds (passes of 7 bits) and of thousands (of 11),
+// and buckets split first (over 32768 keys); also with the keys' range
+// given, exact or wider.
 #include "tetflowRadixSort.h"
 
 #include <algorithm>
@@ -137,10 +139,28 @@ int main()
           std::vector<int32_t> bySecond;
           tetflow::RadixSortByKey(keys, bySecond, scratch, false, second.data());
           ++cases;
-          if (bySecond != Reference(keys, second))
+          const std::vector<int32_t> reference = Reference(keys, second);
+          if (bySecond != reference)
           {
             std::printf("FAIL: n = %zu, keys of kind %d: not the stable order by key and second key\n", n, kind);
             ++failures;
+          }
+          // With the keys' range given (as the circumscribing-sphere sort
+          // finds it while making them), and a wider one (all but NaN).
+          tetflow::KeyBitsRange exact, wide;
+          exact.Add(keys.data(), keys.data() + n);
+          wide.Least = 0;
+          wide.Most = OrderedBits(std::numeric_limits<float>::infinity());
+          for (const tetflow::KeyBitsRange* range : { &exact, &wide })
+          {
+            tetflow::RadixSortByKey(keys, bySecond, scratch, false, second.data(), range);
+            ++cases;
+            if (bySecond != reference)
+            {
+              std::printf("FAIL: n = %zu, keys of kind %d, the %s range given: not the stable order\n", n, kind,
+                range == &exact ? "exact" : "wide");
+              ++failures;
+            }
           }
         }
       }
