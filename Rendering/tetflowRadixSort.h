@@ -425,8 +425,9 @@ inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>&
   // The top digit is 13 bits of the keys' offset from the least, from as
   // low a bit as spans them all (a view's distances lie in a binade or two,
   // whose top bits would make a few huge buckets); NaN has a bucket of its
-  // own, after them.  (13 bits against 11, 12 and 14: -12 %, -5 % and -8 %
-  // on a million power distances, -5 % on distances.)
+  // own, after them.  (13 bits against 11, 12 and 14: 10-18 %, 2-7 % and
+  // 8-9 % faster on a million power distances; against 11, 7-10 % on
+  // distances.)
   constexpr int topBits = 13, buckets = 1 << topBits, nan = buckets;
   constexpr uint32_t nanBits = 0xFFFFFFFFu;
   const size_t n = keys.size();
