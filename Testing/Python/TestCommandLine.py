@@ -215,6 +215,15 @@ with tempfile.TemporaryDirectory() as tmp:
     rc, so, se = tetflow("bench", spx, "--rounds", "0")
     check(rc == 2 and se.startswith("tetflow: error:") and "rounds" in se, "bench: bad --rounds")
     bad("bench with no mapper", "bench", spx, "--mappers", ",", "--frames", "1", says="--mappers")
+    # An option the mode would ignore, or two modes, is refused (before any work).
+    bad("bench --sorts with --size", "bench", spx, "--sorts", "--size", "64x64", says="--size: not used with --sorts")
+    bad("bench --sorts with --mappers", "bench", spx, "--sorts", "--mappers", "tetflow", says="--mappers")
+    bad("bench --scaling with --rounds", "bench", "--scaling", os.path.join(tmp, "s.png"), "--rounds", "2",
+        says="--rounds: not used with --scaling")
+    bad("bench --boards with --interleave", "bench", spx, "--boards", "1,4", "--interleave", says="--interleave")
+    bad("bench --partition-cost without --boards", "bench", spx, "--partition-cost", "cells",
+        says="--partition-cost: not used without --boards")
+    bad("bench --sorts and --boards", "bench", spx, "--sorts", "--boards", "1,4", says="one at a time")
     rc, so, se = tetflow("bench", spx, "--mappers", "tetflow", "--frames", "1", "--size", "32x32",
                          "--json", os.path.join(tmp, "no", "b.json"))
     check(rc == 2 and "the directory does not exist" in se and "tetrahedra at" not in so,

@@ -351,6 +351,25 @@ def cmd_bench(args):
     import vtk
     from .io import check_outputs
     from .scene import default_property
+    # One mode at a time, and no option the mode would ignore.
+    modes = [name for name, on in (("--sorts", args.sorts), ("--boards", args.boards), ("--scaling", args.scaling))
+             if on]
+    if len(modes) > 1:
+        raise TetFlowError("%s: one at a time" % " and ".join(modes))
+    mode = modes[0] if modes else None
+    readers = {"--size": (None, "--boards"), "--mappers": (None, "--scaling"), "--rounds": (None,),
+               "--interleave": (None,), "--multisamples": (None, "--scaling"), "--partition-cost": ("--boards",)}
+    given = {"--size": args.size, "--mappers": args.mappers, "--rounds": args.rounds,
+             "--interleave": args.interleave or None, "--multisamples": args.multisamples,
+             "--partition-cost": args.partition_cost}
+    unused = [name for name, value in given.items() if value is not None and mode not in readers[name]]
+    if unused:
+        raise TetFlowError("%s: not used %s" % (", ".join(unused), "with " + mode if mode else "without --boards"))
+    args.size = args.size or (512, 512)
+    args.mappers = args.mappers if args.mappers is not None else "tetflow,raycast,projected,zsweep"
+    args.rounds = args.rounds if args.rounds is not None else 1
+    args.multisamples = args.multisamples if args.multisamples is not None else 0
+    args.partition_cost = args.partition_cost or "area"
     if args.frames < 1 or args.frames > 1000:
         raise TetFlowError("--frames must be between 1 and 1000, not %d" % args.frames)
     if args.rounds < 1 or args.rounds > 100:

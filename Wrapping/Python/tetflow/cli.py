@@ -502,18 +502,20 @@ def build_parser():
     b = sub.add_parser("bench", help="time TetFlow against VTK's mappers in one process")
     b.add_argument("inputs", nargs="*",
                    help="spx, bluntfin, post, comb, demo, demo@SCALE or files (default: spx bluntfin post)")
-    b.add_argument("--size", default="512x512")
+    b.add_argument("--size", help="image size WxH (default 512x512; with the mappers or --boards)")
     b.add_argument("--frames", type=int, default=3)
-    b.add_argument("--mappers", default="tetflow,raycast,projected,zsweep")
-    b.add_argument("--rounds", type=int, default=1,
-                   help="time every mapper this many times, alternating, and report each one's best round")
+    b.add_argument("--mappers", help="default tetflow,raycast,projected,zsweep (not with --sorts or --boards)")
+    b.add_argument("--rounds", type=int,
+                   help="time every mapper this many times, alternating, and report each one's best round "
+                        "(default 1; the mappers' timing alone)")
     b.add_argument("--interleave", action="store_true",
                    help="the mappers take turns frame by frame (each view rendered by each in turn)")
-    b.add_argument("--multisamples", type=int, default=0,
-                   help="the render window's multisamples (default 0; VTK's windows default to 8)")
+    b.add_argument("--multisamples", type=int,
+                   help="the render window's multisamples (default 0; VTK's windows default to 8; with the "
+                        "mappers or --scaling)")
     b.add_argument("--json", help="write the results as JSON")
     b.add_argument("--boards", help="instead, sweep the number of renderer boards, e.g. 1,2,4,8,16,36,64")
-    b.add_argument("--partition-cost", choices=["cells", "area"], default="area")
+    b.add_argument("--partition-cost", choices=["cells", "area"], help="with --boards (default area)")
     b.add_argument("--scaling", metavar="OUT.png",
                    help="instead, the scaling chart: time against tets, pixels and boards, with --mappers")
     b.add_argument("--sorts", action="store_true",
