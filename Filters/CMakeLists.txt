@@ -9,6 +9,7 @@ set(classes
 
 # Internal helpers (not wrapped, not installed).
 set(private_headers
+  tetflowAvailableMemory.h
   tetflowCellTypeFacts.h
   tetflowTextParser.h)
 

@@ -1,4 +1,5 @@
 #include "vtkTetGenTetrahedralizer.h"
+#include "tetflowAvailableMemory.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -23,6 +24,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -109,6 +111,37 @@ int vtkTetGenTetrahedralizer::RequestData(
     vtkErrorMacro("The surface is not closed: " << open << " boundary edges and " << nonManifold
                                                 << " edges in more than two triangles.");
     return 0;
+  }
+
+  // A volume bound that asks for more cells than memory holds (or than
+  // TetGen's int counts) is refused here: TetGen out of memory frees its
+  // memory and throws, as on a self-intersecting surface (below), and the
+  // unwinding frees it again.  The enclosed volume over the bound is a
+  // lower bound of the count (the quality bound only adds cells); TetGen
+  // and the output take ~300 bytes a cell.
+  if (this->MaximumVolume > 0.0)
+  {
+    double enclosed = 0.0;
+    polys->InitTraversal();
+    while (polys->GetNextCell(n, ids))
+    {
+      double a[3], b[3], c[3];
+      surface->GetPoint(ids[0], a);
+      surface->GetPoint(ids[1], b);
+      surface->GetPoint(ids[2], c);
+      enclosed += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+        a[2] * (b[0] * c[1] - b[1] * c[0]);
+    }
+    const double cells = std::fabs(enclosed) / 6.0 / this->MaximumVolume;
+    const double need = 300.0 * cells, available = tetflow::AvailableMemory();
+    if (cells > std::numeric_limits<int>::max() || (available > 0.0 && need > 0.8 * available))
+    {
+      vtkErrorMacro("MaximumVolume " << this->MaximumVolume << " asks for at least " << cells
+                                     << " tetrahedra (the surface encloses " << std::fabs(enclosed) / 6.0
+                                     << "): about " << need / 1e9 << " GB, with " << available / 1e9
+                                     << " GB available (and TetGen counts to 2^31).");
+      return 0;
+    }
   }
 
   // TetGen's input: points, one facet per triangle, holes, regions.

@@ -1,4 +1,5 @@
 #include "vtkCompositionNetworkImageFilter.h"
+#include "tetflowAvailableMemory.h"
 #include "tetflowSIMD.h"
 #include "tetflowVolumeRenderEngine.h"
 
@@ -117,23 +118,6 @@ int vtkCompositionNetworkImageFilter::RequestInformation(
 
 namespace
 {
-// Bytes of memory available now (MemAvailable of /proc/meminfo), 0 if unknown.
-double AvailableMemory()
-{
-  std::ifstream meminfo("/proc/meminfo");
-  std::string key;
-  double kb = 0.0;
-  std::string unit;
-  while (meminfo >> key >> kb >> unit)
-  {
-    if (key == "MemAvailable:")
-    {
-      return 1024.0 * kb;
-    }
-  }
-  return 0.0;
-}
-
 // Corner k (0..7) of a bounding box in model coordinates, in world
 // coordinates (through the model matrix, if any).
 void WorldCorner(const double bounds[6], vtkMatrix4x4* model, int k, double p[4])
@@ -328,7 +312,7 @@ bool vtkCompositionNetworkImageFilter::CheckParameters()
   // bytes) and per board a layer (16) and the rasterizer's ray tables (~32).
   const double pixels = static_cast<double>(this->Size[0]) * this->Size[1];
   const double need = pixels * (16.0 + 48.0 * this->NumberOfRenderers);
-  const double available = AvailableMemory();
+  const double available = tetflow::AvailableMemory();
   if (available > 0.0 && need > 0.9 * available)
   {
     vtkErrorMacro("A " << this->Size[0] << " x " << this->Size[1] << " image on " << this->NumberOfRenderers

@@ -18,6 +18,7 @@
 #include <atomic>
 #include <cstdio>
 #include <string>
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -152,7 +153,25 @@ bool vtkMultiPartEXRWriter::Write()
     vtkErrorMacro("Cannot write '" << this->FileName << "': " << e.what());
     return false;
   }
-  if (!inPlace && std::rename(tmp.c_str(), this->FileName.c_str()) != 0)
+  if (inPlace)
+  {
+    return true;
+  }
+  // On disk before the rename, so that a crash after it cannot leave an
+  // empty or partial file under the name.
+  const int fd = ::open(tmp.c_str(), O_RDONLY);
+  const bool synced = fd >= 0 && ::fsync(fd) == 0;
+  if (fd >= 0)
+  {
+    ::close(fd);
+  }
+  if (!synced)
+  {
+    std::remove(tmp.c_str());
+    vtkErrorMacro("Cannot write '" << this->FileName << "' (it could not be flushed to disk).");
+    return false;
+  }
+  if (std::rename(tmp.c_str(), this->FileName.c_str()) != 0)
   {
     std::remove(tmp.c_str());
     vtkErrorMacro("Cannot write '" << this->FileName << "' (rename failed).");

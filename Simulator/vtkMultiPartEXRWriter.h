@@ -7,8 +7,9 @@
  * "composite") with float (or half) channels R, G, B, A, premultiplied by
  * alpha as OpenEXR expects.  Parts are images with a 4-component float
  * point array (vtkCompositionNetworkImageFilter's "RGBA"), all the same
- * size.  The file is written to a temporary name next to FileName and
- * renamed, so a failed write leaves nothing behind.
+ * size.  The file is written to a temporary name next to FileName,
+ * flushed to disk and renamed, so a failed write leaves nothing behind and
+ * a crash after the rename no partial file.
  */
 
 #ifndef vtkMultiPartEXRWriter_h

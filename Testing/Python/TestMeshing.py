@@ -6,6 +6,7 @@ circumsphere, and TetFlow's automatic sort picks the circumsphere sort);
 open surfaces, too few and coplanar points are errors."""
 
 import math
+import time
 
 import numpy as np
 import vtk
@@ -128,6 +129,14 @@ for setter, value in (("SetRadiusEdgeRatio", 0.5), ("SetRadiusEdgeRatio", 1.0), 
     param.SetInputData(surface)
     getattr(param, setter)(value)
     check(fails(param), "TetGen: %s(%g) is an error" % (setter, value))
+# A volume bound that would need more cells than memory holds: refused
+# before TetGen runs (out of memory, TetGen frees its memory, throws and
+# frees it again: a crash).
+huge = tetflow.vtkTetGenTetrahedralizer()
+huge.SetInputData(surface)
+huge.SetMaximumVolume(1e-12)
+start = time.perf_counter()
+check(fails(huge) and time.perf_counter() - start < 5.0, "TetGen: a bound of 1e-12 on a sphere is refused at once")
 
 # CGAL: random points.
 rng = np.random.default_rng(3)

@@ -61,13 +61,28 @@ def parse_size(text):
         raise TetFlowError("--size %s is too large (at most %dx%d)" % (text, MAX_SIDE, MAX_SIDE))
     # About 48 bytes a pixel while rendering: refuse what would not fit.
     need = w * h * 48
-    try:
-        avail = os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
-    except (ValueError, OSError):
-        avail = None
+    avail = available_memory()
     if avail and need > 0.8 * avail:
         raise TetFlowError("--size %s needs about %.1f GB, more than this machine has free" % (text, need / 1e9))
     return w, h
+
+
+def available_memory():
+    """Bytes that can be allocated without swapping: Linux's MemAvailable
+    (free memory and the page cache that can be dropped; the free pages
+    alone would refuse a size on a machine whose cache holds the rest),
+    else the free pages, else None."""
+    try:
+        with open("/proc/meminfo") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except (OSError, ValueError, IndexError):
+        pass
+    try:
+        return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (ValueError, OSError):
+        return None
 
 
 def finite(name):
@@ -470,7 +485,9 @@ def add_view_options(p):
     p.add_argument("--zoom", type=finite("--zoom"), default=None, help="(default 1)")
     p.add_argument("--parallel", action="store_true", help="parallel projection")
     p.add_argument("--colormap", help="ParaView preset name or colour-map JSON file")
-    p.add_argument("--opacity", help="opacity scale, or value:opacity points 'v:o,v:o,...'")
+    p.add_argument("--opacity", help="opacity scale, or value:opacity points 'v:o,v:o,...' (an attenuation per "
+                                     "unit distance, as VTK's unstructured-grid integrators take it: above 1 is "
+                                     "denser, not clamped)")
     p.add_argument("--unit-distance", type=finite("--unit-distance"), default=None,
                    help="ScalarOpacityUnitDistance (default: a tenth of the diagonal)")
     p.add_argument("--sort", choices=["auto", "circumsphere", "topological", "centroid"], default="auto")

@@ -138,8 +138,10 @@ def read_dataset(path, q=None, progress=None):
         reader = vtkMultiBlockPLOT3DReader()
         reader.SetXYZFileName(path)
         reader.SetQFileName(q)
+        # (Byte order, precision, multiple grids and IBlanking read from the
+        # file itself: Oxygen Post's grid has IBlanking, Blunt Fin's none,
+        # whatever IBlanking is set to.)
         reader.AutoDetectFormatOn()
-        reader.SetIBlanking(1 if "post" in os.path.basename(path).lower() else 0)
         # Every PLOT3D function that the reader derives, so --array can pick one.
         for fn in (100, 110, 120, 130, 140, 144, 153, 163, 170, 184, 200, 201, 202, 210, 211, 212):
             reader.AddFunction(fn)
@@ -221,6 +223,14 @@ class OutputFiles:
     def __exit__(self, kind, value, traceback):
         try:
             if kind is None:
+                # On disk before the renames, so that a crash after them
+                # cannot leave an empty or partial file under a name.
+                for tmp, _ in self._pending:
+                    fd = os.open(tmp, os.O_RDONLY)
+                    try:
+                        os.fsync(fd)
+                    finally:
+                        os.close(fd)
                 for tmp, path in self._pending:
                     os.replace(tmp, path)
         except OSError as error:
