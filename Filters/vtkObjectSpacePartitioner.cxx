@@ -351,49 +351,103 @@ int vtkObjectSpacePartitioner::RequestData(
 
   // Every cell into every region its bounding box overlaps with positive volume
   // (a cell that only touches a region's face contributes nothing to it).
+  // The regions are binned in a grid over the bounds (about two bins a
+  // region's cube root along each axis), so that a cell tests the regions
+  // of the bins its box meets, not all R: a region that overlaps the box
+  // (or holds a point) is in a bin the box meets (the point's), since the
+  // bins are monotone in each coordinate.  The same regions in the same
+  // order of cells as testing all R.
+  const int g = std::max(1, 2 * static_cast<int>(std::ceil(std::cbrt(static_cast<double>(R)))));
+  auto binOf = [&](double x, int d) {
+    const double width = bounds[2 * d + 1] - bounds[2 * d];
+    const double t = width > 0.0 ? (x - bounds[2 * d]) / width * g : 0.0;
+    return t < 0.0 ? 0 : t >= g ? g - 1 : static_cast<int>(t);
+  };
+  std::vector<std::vector<int>> binned(static_cast<size_t>(g) * g * g);
+  for (int r = 0; r < R; ++r)
+  {
+    const double* q = &this->Boxes[6 * r];
+    for (int k = binOf(q[4], 2); k <= binOf(q[5], 2); ++k)
+    {
+      for (int j = binOf(q[2], 1); j <= binOf(q[3], 1); ++j)
+      {
+        for (int i = binOf(q[0], 0); i <= binOf(q[1], 0); ++i)
+        {
+          binned[(static_cast<size_t>(k) * g + j) * g + i].push_back(r);
+        }
+      }
+    }
+  }
+  std::vector<vtkIdType> testedBy(R, -1);  // the last cell that tested each region
+  std::vector<int> overlapping;
   std::vector<std::vector<vtkIdType>> members(R);
   std::vector<double> regionCost(R, 0.0);
   vtkIdType placed = 0;
   for (vtkIdType c = 0; c < n; ++c)
   {
     const double* b = &boxes[6 * c];
-    bool any = false;
-    for (int r = 0; r < R; ++r)
+    overlapping.clear();
+    for (int k = binOf(b[4], 2); k <= binOf(b[5], 2); ++k)
     {
-      const double* q = &this->Boxes[6 * r];
-      if (b[0] < q[1] && b[1] > q[0] && b[2] < q[3] && b[3] > q[2] && b[4] < q[5] && b[5] > q[4])
+      for (int j = binOf(b[2], 1); j <= binOf(b[3], 1); ++j)
       {
-        members[r].push_back(c);
-        double share = 1.0;
-        if (this->CostModel == COST_AREA)
+        for (int i = binOf(b[0], 0); i <= binOf(b[1], 0); ++i)
         {
-          // The region renders the part of the cell inside its box.
-          for (int d = 0; d < 3; ++d)
+          for (int r : binned[(static_cast<size_t>(k) * g + j) * g + i])
           {
-            const double width = b[2 * d + 1] - b[2 * d];
-            if (width > 0.0)
+            if (testedBy[r] == c)
             {
-              share *= (std::min(b[2 * d + 1], q[2 * d + 1]) - std::max(b[2 * d], q[2 * d])) / width;
+              continue;
+            }
+            testedBy[r] = c;
+            const double* q = &this->Boxes[6 * r];
+            if (b[0] < q[1] && b[1] > q[0] && b[2] < q[3] && b[3] > q[2] && b[4] < q[5] && b[5] > q[4])
+            {
+              overlapping.push_back(r);
             }
           }
         }
-        regionCost[r] += share * costs[c];
-        any = true;
       }
     }
-    if (!any)
+    std::sort(overlapping.begin(), overlapping.end());
+    for (int r : overlapping)
     {
-      // A flat cell on a region face: give it to the region of its centroid.
+      const double* q = &this->Boxes[6 * r];
+      members[r].push_back(c);
+      double share = 1.0;
+      if (this->CostModel == COST_AREA)
+      {
+        // The region renders the part of the cell inside its box.
+        for (int d = 0; d < 3; ++d)
+        {
+          const double width = b[2 * d + 1] - b[2 * d];
+          if (width > 0.0)
+          {
+            share *= (std::min(b[2 * d + 1], q[2 * d + 1]) - std::max(b[2 * d], q[2 * d])) / width;
+          }
+        }
+      }
+      regionCost[r] += share * costs[c];
+    }
+    if (overlapping.empty())
+    {
+      // A flat cell on a region face: give it to the first region (by
+      // index) that holds its centroid.
       const double* m = &centroids[3 * c];
-      for (int r = 0; r < R; ++r)
+      int first = -1;
+      for (int r : binned[(static_cast<size_t>(binOf(m[2], 2)) * g + binOf(m[1], 1)) * g + binOf(m[0], 0)])
       {
         const double* q = &this->Boxes[6 * r];
-        if (m[0] >= q[0] && m[0] <= q[1] && m[1] >= q[2] && m[1] <= q[3] && m[2] >= q[4] && m[2] <= q[5])
+        if ((first < 0 || r < first) && m[0] >= q[0] && m[0] <= q[1] && m[1] >= q[2] && m[1] <= q[3] &&
+          m[2] >= q[4] && m[2] <= q[5])
         {
-          members[r].push_back(c);
-          regionCost[r] += costs[c];
-          break;
+          first = r;
         }
+      }
+      if (first >= 0)
+      {
+        members[first].push_back(c);
+        regionCost[first] += costs[c];
       }
     }
   }
