@@ -33,9 +33,9 @@ namespace tetflow
 
 struct RadixSortScratch
 {
-  std::vector<uint64_t> Pairs;  // (key bits << 32) | index, by top digit
+  std::vector<uint64_t> Pairs;  // (key bits less the least's << 32) | index, by top digit
   std::vector<float> Second;    // the second keys, at the pairs' positions
-  std::vector<uint32_t> Count;  // [chunk][bucket], then each bucket's start (top 22 bits: [pass][chunk][bucket])
+  std::vector<uint32_t> Count;  // [chunk][bucket], then each bucket's start ([pass][chunk][bucket] for 22 bits)
   // A thread's buffers for its buckets, as large as its largest bucket.
   struct Bucket
   {
@@ -155,13 +155,12 @@ inline void SortTiesInBucket(const uint32_t* tie, uint32_t ties, float* second, 
 }
 
 /** The pairs p[0..m) (one bucket: their keys' bits from width up equal)
- *  sorted stably by their keys' low width bits (at most 19), the
- *  indices written to out: insertion for up to 32 keys, else passes of 7
- *  bits below 2048 keys (the counts' set-up small), of 11 above, on items
- *  of (those bits, position in the bucket), so that the last pass takes
- *  each index (and the second key, which the ties need) from the pairs in
- *  cache.  With second, the runs of equal keys are then
- *  ordered by it. */
+ *  sorted stably by their keys' low width bits (at most 19), the indices
+ *  written to out: insertion for up to 32 keys, else passes of 7 bits
+ *  below 2048 keys (the counts' set-up small), of 11 above, on items of
+ *  (those bits, position in the bucket), so that the last pass takes each
+ *  index (and the second key, which the ties need) from the pairs in
+ *  cache.  With second, the runs of equal keys are then ordered by it. */
 inline void SortBucket(const uint64_t* p, const float* second, uint32_t m, int32_t* out, int width,
   RadixSortScratch::Bucket& mine)
 {
