@@ -17,6 +17,7 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <new>
 
 vtkStandardNewMacro(vtkCompositionNetworkPass);
 
@@ -45,6 +46,21 @@ vtkCompositionNetworkPass::~vtkCompositionNetworkPass()
 }
 
 void vtkCompositionNetworkPass::Render(const vtkRenderState* s)
+{
+  try
+  {
+    this->RenderBoards(s);
+  }
+  catch (const std::bad_alloc&)
+  {
+    // (The layers are the window's size; a volume's rendering, through
+    // the mapper's RenderImage, can run out too.)
+    this->NumberOfRenderedProps = 0;
+    vtkErrorMacro("Out of memory rendering the boards' layers.");
+  }
+}
+
+void vtkCompositionNetworkPass::RenderBoards(const vtkRenderState* s)
 {
   vtkRenderer* ren = s->GetRenderer();
   auto* win = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());

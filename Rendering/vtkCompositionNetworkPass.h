@@ -60,6 +60,9 @@ protected:
   std::vector<float> Color, Depth, LayerColor, LayerDepth, Volume;
 
 private:
+  // Render() less its catch of std::bad_alloc (an error, not terminate).
+  void RenderBoards(const vtkRenderState* s);
+
   vtkCompositionNetworkPass(const vtkCompositionNetworkPass&) = delete;
   void operator=(const vtkCompositionNetworkPass&) = delete;
 };
