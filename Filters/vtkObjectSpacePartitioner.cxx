@@ -305,9 +305,18 @@ int vtkObjectSpacePartitioner::RequestData(
   }
   this->UpdateProgress(0.3);
 
-  // The regions.
-  double bounds[6];
-  input->GetBounds(bounds);
+  // The regions, over the cells' boxes (the input's bounds also count
+  // points no cell uses, which may be far away or infinite: infinite
+  // bounds left every cell outside the regions).
+  double bounds[6] = { boxes[0], boxes[1], boxes[2], boxes[3], boxes[4], boxes[5] };
+  for (vtkIdType c = 1; c < n; ++c)
+  {
+    for (int d = 0; d < 3; ++d)
+    {
+      bounds[2 * d] = std::min(bounds[2 * d], boxes[6 * c + 2 * d]);
+      bounds[2 * d + 1] = std::max(bounds[2 * d + 1], boxes[6 * c + 2 * d + 1]);
+    }
+  }
   Partition part;
   part.Costs = &costs;
   part.CellBoxes = &boxes;
@@ -357,11 +366,14 @@ int vtkObjectSpacePartitioner::RequestData(
   // (or holds a point) is in a bin the box meets (the point's), since the
   // bins are monotone in each coordinate.  The same regions in the same
   // order of cells as testing all R.
+  // (A coordinate is clamped into the bounds first, which keeps the
+  // order, and halved, so that the width cannot overflow.)
   const int g = std::max(1, 2 * static_cast<int>(std::ceil(std::cbrt(static_cast<double>(R)))));
   auto binOf = [&](double x, int d) {
-    const double width = bounds[2 * d + 1] - bounds[2 * d];
-    const double t = width > 0.0 ? (x - bounds[2 * d]) / width * g : 0.0;
-    return t < 0.0 ? 0 : t >= g ? g - 1 : static_cast<int>(t);
+    const double lo = bounds[2 * d], hi = bounds[2 * d + 1];
+    const double half = 0.5 * hi - 0.5 * lo;
+    const double t = half > 0.0 ? (0.5 * std::min(hi, std::max(lo, x)) - 0.5 * lo) / half * g : 0.0;
+    return t >= g ? g - 1 : static_cast<int>(t);  // (t >= 0: x clamped)
   };
   std::vector<std::vector<int>> binned(static_cast<size_t>(g) * g * g);
   for (int r = 0; r < R; ++r)

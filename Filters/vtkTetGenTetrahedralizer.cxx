@@ -26,6 +26,7 @@
 #include <iomanip>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <sstream>
 
 vtkStandardNewMacro(vtkTetGenTetrahedralizer);
@@ -116,31 +117,75 @@ int vtkTetGenTetrahedralizer::RequestData(
   // A volume bound that asks for more cells than memory holds (or than
   // TetGen's int counts) is refused here: TetGen out of memory frees its
   // memory and throws, as on a self-intersecting surface (below), and the
-  // unwinding frees it again.  The enclosed volume over the bound is a
-  // lower bound of the count (the quality bound only adds cells); TetGen
-  // and the output take ~300 bytes a cell.
-  if (this->MaximumVolume > 0.0)
+  // unwinding frees it again.  Without holes every shell's inside is
+  // meshed, so the largest shell's volume over the bound is a lower bound
+  // of the count (the quality bound only adds cells); a shell's volume is
+  // its triangles' signed volumes about its first point (precise far from
+  // the origin), which needs every edge used once each way.  TetGen and
+  // the output take ~300 bytes a cell.
+  if (this->MaximumVolume > 0.0 && this->Holes.empty())
   {
-    double enclosed = 0.0;
+    bool oriented = true;
+    std::map<std::pair<vtkIdType, vtkIdType>, int> way;  // +1 a -> b (a < b), -1 b -> a
+    std::vector<vtkIdType> shell(np);                   // union-find of the points by triangle
+    std::iota(shell.begin(), shell.end(), 0);
+    auto find = [&](vtkIdType v) {
+      while (shell[v] != v)
+      {
+        v = shell[v] = shell[shell[v]];
+      }
+      return v;
+    };
     polys->InitTraversal();
     while (polys->GetNextCell(n, ids))
     {
-      double a[3], b[3], c[3];
-      surface->GetPoint(ids[0], a);
-      surface->GetPoint(ids[1], b);
-      surface->GetPoint(ids[2], c);
-      enclosed += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-        a[2] * (b[0] * c[1] - b[1] * c[0]);
+      for (int k = 0; k < 3; ++k)
+      {
+        const vtkIdType u = ids[k], v = ids[(k + 1) % 3];
+        way[{ std::min(u, v), std::max(u, v) }] += u < v ? 1 : -1;
+        shell[find(u)] = find(v);
+      }
     }
-    const double cells = std::fabs(enclosed) / 6.0 / this->MaximumVolume;
-    const double need = 300.0 * cells, available = tetflow::AvailableMemory();
-    if (cells > std::numeric_limits<int>::max() || (available > 0.0 && need > 0.8 * available))
+    for (const auto& e : way)
     {
-      vtkErrorMacro("MaximumVolume " << this->MaximumVolume << " asks for at least " << cells
-                                     << " tetrahedra (the surface encloses " << std::fabs(enclosed) / 6.0
-                                     << "): about " << need / 1e9 << " GB, with " << available / 1e9
-                                     << " GB available (and TetGen counts to 2^31).");
-      return 0;
+      oriented = oriented && e.second == 0;
+    }
+    if (oriented)
+    {
+      std::map<vtkIdType, std::pair<vtkIdType, double>> volume;  // shell -> (its first point, 6 x volume)
+      polys->InitTraversal();
+      while (polys->GetNextCell(n, ids))
+      {
+        auto& v = volume.emplace(find(ids[0]), std::make_pair(ids[0], 0.0)).first->second;
+        double o[3], a[3], b[3], c[3];
+        surface->GetPoint(v.first, o);
+        surface->GetPoint(ids[0], a);
+        surface->GetPoint(ids[1], b);
+        surface->GetPoint(ids[2], c);
+        for (int d = 0; d < 3; ++d)
+        {
+          a[d] -= o[d];
+          b[d] -= o[d];
+          c[d] -= o[d];
+        }
+        v.second += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+          a[2] * (b[0] * c[1] - b[1] * c[0]);
+      }
+      double largest = 0.0;
+      for (const auto& v : volume)
+      {
+        largest = std::max(largest, std::fabs(v.second.second) / 6.0);
+      }
+      const double cells = largest / this->MaximumVolume;
+      const double need = 300.0 * cells, available = tetflow::AvailableMemory();
+      if (cells > std::numeric_limits<int>::max() || (available > 0.0 && need > 0.8 * available))
+      {
+        vtkErrorMacro("MaximumVolume " << this->MaximumVolume << " asks for at least " << cells
+                                       << " tetrahedra (the largest shell encloses " << largest << "): about "
+                                       << need / 1e9 << " GB, with " << available / 1e9
+                                       << " GB available (and TetGen counts to 2^31).");
+        return 0;
+      }
     }
   }
 

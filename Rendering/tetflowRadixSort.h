@@ -268,8 +268,10 @@ inline void SortBucket(const uint64_t* p, const float* second, uint32_t m, int32
 }
 
 /** Buckets of more keys than this are split by their next 8 bits before
- *  they are sorted: a bucket's pairs, items and moved items (24 bytes a
- *  key) then fit the 2 MB cache of a core. */
+ *  they are sorted (once: a part may stay larger), so that a bucket's
+ *  pairs, items and moved items (24 bytes a key, 36 with second keys)
+ *  fit the 2 MB cache of a core; buckets whose keys differ in 8 bits or
+ *  fewer are not split (one pass sorts them). */
 constexpr uint32_t SplitAbove = 32768;
 
 /** order <- indices 0..n-1 sorted by the keys' top 22 bits (keys within
@@ -415,7 +417,8 @@ inline void RadixSortTop22(const std::vector<float>& keys, std::vector<int32_t>&
 /** order <- indices 0..n-1 sorted by ascending keys[i] (NaN last),
  *  stably.  With coarse, by the keys' top 22 bits only (keys within about
  *  1e-4 of each other keep their index order).  With second (not coarse),
- *  each run of equal keys but NaN's is ordered by second[i], stably.
+ *  each run of equal keys but NaN's is ordered by second[i], stably
+ *  (second[i] must not be NaN, which has no order).
  *  given, if the caller found it while making the keys, holds the keys'
  *  range (or a wider one); it saves a read of them. */
 inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>& order, RadixSortScratch& scratch,
@@ -526,8 +529,8 @@ inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>&
   });
 
   // Each bucket by its relative keys' low `shift` bits (NaN's in index
-  // order).  A bucket too large for the cache is split by its next 8 bits
-  // first.
+  // order).  A bucket of more than SplitAbove keys is split by its next 8
+  // bits first.
   // The buckets go to the threads in 32 runs of about as many keys (one
   // task a bucket: the task overhead made two threads slower than one).
   int32_t* const o = order.data();

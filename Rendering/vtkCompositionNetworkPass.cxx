@@ -140,11 +140,16 @@ void vtkCompositionNetworkPass::RenderBoards(const vtkRenderState* s)
   for (vtkVolume* volume : volumes)
   {
     auto* mapper = vtkCompositionNetworkVolumeMapper::SafeDownCast(volume->GetMapper());
-    const int boards = mapper->GetNumberOfRenderers();
+    // (The mapper's own board count back however RenderImage ends.)
+    struct Boards
+    {
+      vtkCompositionNetworkVolumeMapper* Mapper;
+      int Count;
+      ~Boards() { this->Mapper->SetNumberOfRenderers(this->Count); }
+    } restore{ mapper, mapper->GetNumberOfRenderers() };
     mapper->SetNumberOfRenderers(R);
     const bool ok = mapper->RenderImage(
       ren, volume, w, h, opaque ? this->Depth.data() : nullptr, this->Volume.data());
-    mapper->SetNumberOfRenderers(boards);
     if (!ok)
     {
       continue;

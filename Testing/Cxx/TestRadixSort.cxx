@@ -197,6 +197,36 @@ int main()
       }
     }
   }
+  // Keys spanning exactly 8192 << k of float's steps (the top digit's
+  // buckets, times a power of two): the largest must not land in NaN's
+  // bucket, after a NaN that comes before it in index order.
+  for (int k = 0; k < 4; ++k)
+  {
+    for (size_t n : { size_t(3), size_t(70001) })
+    {
+      std::vector<float> keys(n), second(n, 0.0f);
+      const float base = 1.5f;
+      uint32_t u;
+      std::memcpy(&u, &base, 4);
+      for (size_t i = 0; i < n; ++i)
+      {
+        const uint32_t v = u + static_cast<uint32_t>(random() % ((8192u << k) + 1));
+        std::memcpy(&keys[i], &v, 4);
+      }
+      const uint32_t top = u + (8192u << k);
+      keys[0] = std::numeric_limits<float>::quiet_NaN();
+      std::memcpy(&keys[1], &top, 4);
+      std::memcpy(&keys[2], &u, 4);
+      std::vector<int32_t> order;
+      tetflow::RadixSortByKey(keys, order, scratch, false, second.data());
+      ++cases;
+      if (order != Reference(keys, second))
+      {
+        std::printf("FAIL: n = %zu, keys over 8192 << %d steps: not the stable order\n", n, k);
+        ++failures;
+      }
+    }
+  }
   std::printf("%d of %d cases the stable order\n", cases - failures, cases);
   return failures == 0 ? 0 : 1;
 }

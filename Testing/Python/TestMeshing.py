@@ -137,6 +137,20 @@ huge.SetInputData(surface)
 huge.SetMaximumVolume(1e-12)
 start = time.perf_counter()
 check(fails(huge) and time.perf_counter() - start < 5.0, "TetGen: a bound of 1e-12 on a sphere is refused at once")
+# ... while the same check lets a small sphere far from the origin through
+# (the volume about the origin cancelled there: 361720 for a volume of 4).
+far = vtk.vtkSphereSource()
+far.SetCenter(1e7, 7e6, 1.3e7)
+far.SetThetaResolution(16)
+far.SetPhiResolution(16)
+far.SetOutputPointsPrecision(vtk.vtkAlgorithm.DOUBLE_PRECISION)
+far.Update()
+distant = tetflow.vtkTetGenTetrahedralizer()
+distant.SetInputData(far.GetOutput())
+distant.SetMaximumVolume(1e-3)
+distant.Update()
+check(distant.GetOutput().GetNumberOfCells() > 1000,
+      "TetGen: a unit sphere at 1e7 with a bound of 1e-3 is meshed (%d cells)" % distant.GetOutput().GetNumberOfCells())
 
 # CGAL: random points.
 rng = np.random.default_rng(3)

@@ -62,3 +62,24 @@ p.SetInputData(tets)
 p.SetNumberOfRegions(0)
 p.Update()
 check(errors and p.GetOutput().GetNumberOfBlocks() == 0, "zero regions is an error")
+
+# Points no cell uses count in the input's bounds: huge or infinite ones
+# must not lose cells (the regions' grid spans the cells' boxes alone).
+for far in (1e308, float("inf")):
+    pts = vtk.vtkPoints()
+    pts.SetDataTypeToDouble()
+    for q in ((0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1), (2, 0, 0), (3, 0, 0), (2, 1, 0), (2, 0, 1), (far, 0, 0),
+              (-far, 0, 0)):
+        pts.InsertNextPoint(*q)
+    two = vtk.vtkUnstructuredGrid()
+    two.SetPoints(pts)
+    two.Allocate(2)
+    two.InsertNextCell(vtk.VTK_TETRA, 4, [0, 1, 2, 3])
+    two.InsertNextCell(vtk.VTK_TETRA, 4, [4, 5, 6, 7])
+    for R in (1, 2, 8):
+        p = tetflow.vtkObjectSpacePartitioner()
+        p.SetInputData(two)
+        p.SetNumberOfRegions(R)
+        p.Update()
+        placed = sum(p.GetOutput().GetBlock(r).GetNumberOfCells() for r in range(R))
+        check(placed >= 2, "unused points at +-%g, R=%d: both cells placed (%d)" % (far, R, placed))
