@@ -217,6 +217,8 @@ with tempfile.TemporaryDirectory() as tmp:
     bad("bench with no mapper", "bench", spx, "--mappers", ",", "--frames", "1", says="--mappers")
     # An option the mode would ignore, or two modes, is refused (before any work).
     bad("bench --sorts with --size", "bench", spx, "--sorts", "--size", "64x64", says="--size: not used with --sorts")
+    bad("bench --sorts with a --size too large", "bench", spx, "--sorts", "--size", "1000000x1000000",
+        says="--size: not used with --sorts")
     bad("bench --sorts with --mappers", "bench", spx, "--sorts", "--mappers", "tetflow", says="--mappers")
     bad("bench --scaling with --rounds", "bench", "--scaling", os.path.join(tmp, "s.png"), "--rounds", "2",
         says="--rounds: not used with --scaling")

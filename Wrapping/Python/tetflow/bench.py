@@ -340,18 +340,9 @@ def sorts_bench(label, tets, frames):
     return row
 
 
-def cmd_bench(args):
-    if not os.environ.get("DISPLAY") and not os.environ.get("TETFLOW_BENCH_NO_XVFB"):
-        # Debian's VTK renders through X only: run ourselves inside Xvfb.
-        if not shutil.which("xvfb-run"):
-            raise TetFlowError("bench needs an X display (or xvfb-run) for VTK's mappers")
-        env = dict(os.environ, TETFLOW_BENCH_NO_XVFB="1")
-        cmd = ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24 -noreset", sys.executable, "-m", "tetflow.cli"]
-        return subprocess.call(cmd + sys.argv[1:], env=env)
-    import vtk
-    from .io import check_outputs
-    from .scene import default_property
-    # One mode at a time, and no option the mode would ignore.
+def check_modes(args):
+    """One mode at a time, and no option the mode would ignore (before
+    anything else is checked or parsed)."""
     modes = [name for name, on in (("--sorts", args.sorts), ("--boards", args.boards), ("--scaling", args.scaling))
              if on]
     if len(modes) > 1:
@@ -365,6 +356,19 @@ def cmd_bench(args):
     unused = [name for name, value in given.items() if value is not None and mode not in readers[name]]
     if unused:
         raise TetFlowError("%s: not used %s" % (", ".join(unused), "with " + mode if mode else "without --boards"))
+
+
+def cmd_bench(args):
+    if not os.environ.get("DISPLAY") and not os.environ.get("TETFLOW_BENCH_NO_XVFB"):
+        # Debian's VTK renders through X only: run ourselves inside Xvfb.
+        if not shutil.which("xvfb-run"):
+            raise TetFlowError("bench needs an X display (or xvfb-run) for VTK's mappers")
+        env = dict(os.environ, TETFLOW_BENCH_NO_XVFB="1")
+        cmd = ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24 -noreset", sys.executable, "-m", "tetflow.cli"]
+        return subprocess.call(cmd + sys.argv[1:], env=env)
+    import vtk
+    from .io import check_outputs
+    from .scene import default_property
     args.size = args.size or (512, 512)
     args.mappers = args.mappers if args.mappers is not None else "tetflow,raycast,projected,zsweep"
     args.rounds = args.rounds if args.rounds is not None else 1

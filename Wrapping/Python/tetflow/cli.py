@@ -576,6 +576,9 @@ def main(argv=None):
         args = parser.parse_args(argv)
         if args.command is None:
             raise TetFlowError("a command is required: render, bench or estimate (see tetflow --help)")
+        if args.command == "bench":
+            from .bench import check_modes
+            check_modes(args)
         if args.size is not None:
             args.size = parse_size(args.size)
         if args.command == "render":
