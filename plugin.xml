@@ -139,6 +139,13 @@
         <Documentation>Fit the camera to the data (as Reset Camera does), keeping its direction: on by default, so
         that applying the filter shows the data; off to use the camera vectors as given.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ReuseUnchangedView" command="SetReuseUnchangedView" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>While the view stays the same (camera, size, sort, data), reuse the last frame's projection,
+        visibility order and tiles: editing the maps then redoes only the scan conversion and the integrals. The
+        image is the same either way.</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="TetFlow"/>
       </Hints>

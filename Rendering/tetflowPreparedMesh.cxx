@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -56,6 +57,8 @@ void EdgeFrameOf(const double* points, const int32_t* v, EdgeFrame& f)
 
 bool PreparedMesh::Build(vtkDataSet* input, vtkDataArray* scalars, std::string& error)
 {
+  static std::atomic<uint64_t> builds{ 0 };
+  this->Serial = ++builds;
   this->NumberOfPoints = this->NumberOfTets = 0;
   this->Points.clear();
   this->Tets.clear();

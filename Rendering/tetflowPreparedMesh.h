@@ -41,6 +41,9 @@ struct PreparedMesh
   bool CellScalars = false;
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 };
   double ScalarRange[2] = { 0, 1 };
+  /** Unique to each Build (never 0 after one; 0 for a mesh filled in by
+   *  hand): what a renderer compares to know the mesh is the one it saw. */
+  uint64_t Serial = 0;
 
   /** Copies the tetrahedra of a dataset (other cells are skipped) and,
    *  if scalars is given, its values (point or cell, by tuple count).

@@ -14,6 +14,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace tetflow
@@ -738,6 +739,16 @@ size_t ProjectedTetrahedraRasterizer::MemoryBytes() const
     this->ChunkCount, this->RayLength, this->MinT, this->MaxT);
 }
 
+bool ProjectedTetrahedraRasterizer::ViewKey::operator==(const ViewKey& o) const
+{
+  // Bit for bit (the doubles by their bytes: -0 is not 0 here).
+  return this->MeshSerial == o.MeshSerial && this->Sort == o.Sort && this->SortTime == o.SortTime &&
+    std::memcmp(this->Projection, o.Projection, sizeof(this->Projection)) == 0 &&
+    std::memcmp(this->Eye, o.Eye, sizeof(this->Eye)) == 0 &&
+    std::memcmp(this->Direction, o.Direction, sizeof(this->Direction)) == 0 && this->Width == o.Width &&
+    this->Height == o.Height && this->TileSize == o.TileSize && this->Parallel == o.Parallel;
+}
+
 bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const TransferFunction& tf,
   vtkTetFlowVisibilitySort* sort, vtkCamera* camera, vtkMatrix4x4* modelToWorld, int width,
   int height, const float* depth, float* rgba, FrameStatistics& stats, std::string& error,
@@ -775,10 +786,30 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
   }
   vtkNew<vtkMatrix4x4> inv;
   vtkMatrix4x4::Invert(m, inv);
+  double mm[16];
+  vtkMatrix4x4::DeepCopy(mm, m);
 
   // Rays at pixel centres: NDC x = (2i + 1)/W - 1.
   RayFrame rf;
   rf.Parallel = camera->GetParallelProjection() != 0;
+
+  // Everything up to the tiles' lists depends on this alone (the rays, the
+  // projection, the sort's order with its gap relations, the pixel boxes):
+  // where it is the last frame's, those are reused.
+  const ViewPoint view = vtkTetFlowVisibilitySort::MakeViewPoint(camera, modelToWorld);
+  ViewKey key;
+  key.MeshSerial = mesh.Serial;
+  key.Sort = sort;
+  key.SortTime = sort->GetMTime();
+  std::copy(mm, mm + 16, key.Projection);
+  std::copy(view.Eye, view.Eye + 3, key.Eye);
+  std::copy(view.Direction, view.Direction + 3, key.Direction);
+  key.Width = width;
+  key.Height = height;
+  key.TileSize = this->TileSize;
+  key.Parallel = rf.Parallel || view.Parallel;
+  const bool reuse = this->ReuseUnchangedView && this->ViewValid && mesh.Serial != 0 && key == this->View;
+  this->ViewValid = false;  // until this frame's tiles are made
   // A segment's end may be off by 1e-6 of the mesh's diagonal at most in
   // float (by the bound of ComputeScanPlanes; tetrahedra that could be off
   // more are scanned in double): with opacities of up to 30 a diagonal
@@ -908,34 +939,35 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
 
   // Project the points.
   double t0 = Now();
-  const vtkIdType np = mesh.NumberOfPoints;
-  this->Screen.resize(2 * np);
-  this->NearClip.resize(np);
-  this->FarClip.resize(np);
-  double mm[16];
-  vtkMatrix4x4::DeepCopy(mm, m);
-  vtkSMPTools::For(0, np, [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType i = b; i < e; ++i)
-    {
-      const double* p = &mesh.Points[3 * i];
-      double c[4];
-      for (int r = 0; r < 4; ++r)
+  if (!reuse)
+  {
+    const vtkIdType np = mesh.NumberOfPoints;
+    this->Screen.resize(2 * np);
+    this->NearClip.resize(np);
+    this->FarClip.resize(np);
+    vtkSMPTools::For(0, np, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType i = b; i < e; ++i)
       {
-        c[r] = mm[4 * r] * p[0] + mm[4 * r + 1] * p[1] + mm[4 * r + 2] * p[2] + mm[4 * r + 3];
+        const double* p = &mesh.Points[3 * i];
+        double c[4];
+        for (int r = 0; r < 4; ++r)
+        {
+          c[r] = mm[4 * r] * p[0] + mm[4 * r + 1] * p[1] + mm[4 * r + 2] * p[2] + mm[4 * r + 3];
+        }
+        this->NearClip[i] = static_cast<float>(c[2] + c[3]);
+        this->FarClip[i] = static_cast<float>(c[3] - c[2]);
+        if (c[3] > 0.0)
+        {
+          this->Screen[2 * i] = ((c[0] / c[3] + 1.0) * width - 1.0) * 0.5;
+          this->Screen[2 * i + 1] = ((c[1] / c[3] + 1.0) * height - 1.0) * 0.5;
+        }
+        else
+        {
+          this->Screen[2 * i] = this->Screen[2 * i + 1] = 0.0;
+        }
       }
-      this->NearClip[i] = static_cast<float>(c[2] + c[3]);
-      this->FarClip[i] = static_cast<float>(c[3] - c[2]);
-      if (c[3] > 0.0)
-      {
-        this->Screen[2 * i] = ((c[0] / c[3] + 1.0) * width - 1.0) * 0.5;
-        this->Screen[2 * i + 1] = ((c[1] / c[3] + 1.0) * height - 1.0) * 0.5;
-      }
-      else
-      {
-        this->Screen[2 * i] = this->Screen[2 * i + 1] = 0.0;
-      }
-    }
-  });
+    });
+  }
   stats.ProjectSeconds = Now() - t0;
   if (this->Progress)
   {
@@ -1147,214 +1179,240 @@ bool ProjectedTetrahedraRasterizer::Render(const PreparedMesh& mesh, const Trans
     }
   };
 
-  // Step II: visibility sort.  A sort with a serial phase (the topological
-  // sort's relaxation) has the other core bin meanwhile: the tiles' counts
-  // (order-independent), then every entry appended to its tiles following
-  // the order as it grows (so the tiles' lists are in order).  Measured on
-  // Oxygen Post: Kahn's loop ~19 ms alone, ~23 ms with the pixel boxes
-  // beside it, which then outlasted it; so the boxes come first, on both
-  // cores.
-  t0 = Now();
-  const ViewPoint view = vtkTetFlowVisibilitySort::MakeViewPoint(camera, modelToWorld);
-  if (sort->UsesRayConstraints())
-  {
-    this->FindRayConstraints(mesh, &rf, width, height);
-    sort->SetRayConstraints(&this->Constraints);
-  }
-  ClassTally classes;
-  vtkIdType rendered = 0;
-  int cover[4] = { width, height, -1, -1 };
-  // The boxes' union, the tetrahedra drawn and the tiles' counts, over
-  // the tetrahedra tetAt(b .. e - 1).
-  auto coverage = [&](vtkIdType b, vtkIdType e, auto&& tetAt, int64_t* count, vtkIdType& drawn, int* box4) {
-    for (vtkIdType i = b; i < e; ++i)
+  bool binned = false;
+  auto sortAndBin = [&]() -> bool {
+    // Step II: visibility sort.  A sort with a serial phase (the topological
+    // sort's relaxation) has the other core bin meanwhile: the tiles' counts
+    // (order-independent), then every entry appended to its tiles following
+    // the order as it grows (so the tiles' lists are in order).  Measured on
+    // Oxygen Post: Kahn's loop ~19 ms alone, ~23 ms with the pixel boxes
+    // beside it, which then outlasted it; so the boxes come first, on both
+    // cores.
+    t0 = Now();
+    if (sort->UsesRayConstraints())
     {
-      const int16_t* box = &this->PixelBox[4 * tetAt(i)];
-      if (box[0] < 0)
-      {
-        continue;
-      }
-      ++drawn;
-      box4[0] = std::min<int>(box4[0], box[0]);
-      box4[1] = std::min<int>(box4[1], box[1]);
-      box4[2] = std::max<int>(box4[2], box[2]);
-      box4[3] = std::max<int>(box4[3], box[3]);
-      forTilesOf(box, [&](int tile) { ++count[tile]; });
+      this->FindRayConstraints(mesh, &rf, width, height);
+      sort->SetRayConstraints(&this->Constraints);
     }
-  };
-  // (The boxes and classes are the projection's: their time is counted
-  // there, not in the sort's.)
-  const double boxesStart = Now();
-  {
-    // The boxes and classes first, on both cores: the serial phase then
-    // runs without their memory traffic beside it.
-    vtkSMPThreadLocal<ClassTally> tallies;
-    vtkSMPTools::For(0, nt, [&](vtkIdType b, vtkIdType e) { pixelBoxes(b, e, tallies.Local()); });
-    for (const ClassTally& t : tallies)
-    {
-      for (int c = 0; c < 5; ++c)
+    ClassTally classes;
+    vtkIdType rendered = 0;
+    int cover[4] = { width, height, -1, -1 };
+    // The boxes' union, the tetrahedra drawn and the tiles' counts, over
+    // the tetrahedra tetAt(b .. e - 1).
+    auto coverage = [&](vtkIdType b, vtkIdType e, auto&& tetAt, int64_t* count, vtkIdType& drawn, int* box4) {
+      for (vtkIdType i = b; i < e; ++i)
       {
-        classes.ClassCounts[c] += t.ClassCounts[c];
-      }
-      classes.Triangles += t.Triangles;
-    }
-  }
-  const double boxesSeconds = Now() - boxesStart;
-  stats.ProjectSeconds += boxesSeconds;
-  bool binned = false, fits = true;
-  sort->SetConcurrentWork([&] {
-    this->ChunkCount.assign(ntiles, 0);
-    coverage(0, nt, [](vtkIdType t) { return t; }, this->ChunkCount.data(), rendered, cover);
-    fits = tileStarts(this->ChunkCount.data());
-    if (!fits)
-    {
-      return;
-    }
-    int64_t* fill = this->ChunkCount.data();
-    std::copy(this->TileStart.begin(), this->TileStart.end() - 1, fill);
-    if (!this->Ahead)
-    {
-      this->Ahead.reset(new RasterThread);
-    }
-    this->Ahead->Fragments = 0;
-    this->Ahead->Batch.SawOpaque = false;
-    // Caught up with the sort: raster the tile with the most items waiting
-    // (a prefix of its list, which grows in order; front to back, the rest
-    // composites under it later), at most 256 of them, 32 at a time, and
-    // none more once the sort is done, so that the sort's end waits little
-    // (SPX's large tetrahedra made 256 of them ~2 ms).  Whether there was
-    // one worth it.
-    auto rasterAhead = [&] {
-      int best = -1;
-      int64_t most = 63;
-      for (int tile = 0; tile < ntiles; ++tile)
-      {
-        if (fill[tile] - this->TileFrom[tile] > most)
-        {
-          most = fill[tile] - this->TileFrom[tile];
-          best = tile;
-        }
-      }
-      if (best < 0)
-      {
-        return false;
-      }
-      const int32_t end = this->TileFrom[best] + static_cast<int32_t>(std::min<int64_t>(most, 256));
-      int32_t at = this->TileFrom[best];
-      while (at < end)
-      {
-        const int32_t next = std::min(end, at + 32);
-        RasterTileItems(ctx, *this->Ahead, best, at, next);
-        at = next;
-        if (sort->PeekOrder() >= nt)
-        {
-          break;
-        }
-      }
-      this->Ahead->Batch.Flush(tf, rgba);
-      this->TileFrom[best] = at;
-      return true;
-    };
-    for (vtkIdType done = 0; done < nt;)
-    {
-      vtkIdType ready = sort->PeekOrder();
-      if (ready <= done)
-      {
-        if (rasterAhead())
+        const int16_t* box = &this->PixelBox[4 * tetAt(i)];
+        if (box[0] < 0)
         {
           continue;
         }
-        ready = sort->WaitForOrder(done);
+        ++drawn;
+        box4[0] = std::min<int>(box4[0], box[0]);
+        box4[1] = std::min<int>(box4[1], box[1]);
+        box4[2] = std::max<int>(box4[2], box[2]);
+        box4[3] = std::max<int>(box4[3], box[3]);
+        forTilesOf(box, [&](int tile) { ++count[tile]; });
       }
-      binEntries(done, ready, fill);
-      done = ready;
-    }
-    binned = true;
-  });
-  sort->ComputeOrder(mesh, view, this->Order);
-  const bool concurrent = !sort->ConcurrentWorkPending();
-  for (int c = 0; c < 5; ++c)
-  {
-    stats.ClassCounts[c] = classes.ClassCounts[c];
-  }
-  stats.Triangles = classes.Triangles;
-  sort->SetRayConstraints(nullptr);
-  stats.RayConstraints = static_cast<vtkIdType>(this->Constraints.size());
-  stats.CycleBreaks = sort->GetNumberOfCycleBreaks();
-  stats.SortSeconds = Now() - t0 - boxesSeconds;
-  if (this->Progress)
-  {
-    this->Progress(0.3);
-  }
-
-  // Bin the order into tiles, if the sort had no serial phase to do it in:
-  // the order cut into chunks, counted per tile in parallel; each chunk
-  // then writes its entries after those of the chunks before it, so every
-  // tile's list is in the visibility order.
-  t0 = Now();
-  const vtkIdType norder = static_cast<vtkIdType>(this->Order.size());
-  if (concurrent && !fits)
-  {
-    error = "too many tile entries";
-    return false;
-  }
-  if (!binned)
-  {
-    const vtkIdType chunks = std::min<vtkIdType>(64, std::max<vtkIdType>(1, norder / 4096));
-    const vtkIdType chunk = (norder + chunks - 1) / chunks;
-    this->ChunkCount.assign(static_cast<size_t>(chunks) * ntiles, 0);
-    std::vector<vtkIdType> renderedIn(chunks, 0);
-    std::vector<std::array<int, 4>> coveredIn(chunks, { { width, height, -1, -1 } });
-    vtkSMPTools::For(0, chunks, 1, [&](vtkIdType cb, vtkIdType ce) {
-      for (vtkIdType c = cb; c < ce; ++c)
-      {
-        const vtkIdType end = std::min(norder, (c + 1) * chunk);
-        coverage(c * chunk, end, [&](vtkIdType i) {
-          // The boxes are read in visibility order, scattered: fetch ahead.
-          __builtin_prefetch(&this->PixelBox[4 * this->Order[std::min(i + 32, end - 1)]]);
-          return this->Order[i];
-        }, &this->ChunkCount[c * ntiles], renderedIn[c], coveredIn[c].data());
-      }
-    });
-    std::vector<int64_t> total(ntiles, 0);
-    for (vtkIdType c = 0; c < chunks; ++c)
+    };
+    // (The boxes and classes are the projection's: their time is counted
+    // there, not in the sort's.)
+    const double boxesStart = Now();
     {
-      rendered += renderedIn[c];
-      cover[0] = std::min(cover[0], coveredIn[c][0]);
-      cover[1] = std::min(cover[1], coveredIn[c][1]);
-      cover[2] = std::max(cover[2], coveredIn[c][2]);
-      cover[3] = std::max(cover[3], coveredIn[c][3]);
-      for (int tile = 0; tile < ntiles; ++tile)
+      // The boxes and classes first, on both cores: the serial phase then
+      // runs without their memory traffic beside it.
+      vtkSMPThreadLocal<ClassTally> tallies;
+      vtkSMPTools::For(0, nt, [&](vtkIdType b, vtkIdType e) { pixelBoxes(b, e, tallies.Local()); });
+      for (const ClassTally& t : tallies)
       {
-        total[tile] += this->ChunkCount[c * ntiles + tile];
+        for (int c = 0; c < 5; ++c)
+        {
+          classes.ClassCounts[c] += t.ClassCounts[c];
+        }
+        classes.Triangles += t.Triangles;
       }
     }
-    if (!tileStarts(total.data()))
+    const double boxesSeconds = Now() - boxesStart;
+    stats.ProjectSeconds += boxesSeconds;
+    bool fits = true;
+    sort->SetConcurrentWork([&] {
+      this->ChunkCount.assign(ntiles, 0);
+      coverage(0, nt, [](vtkIdType t) { return t; }, this->ChunkCount.data(), rendered, cover);
+      fits = tileStarts(this->ChunkCount.data());
+      if (!fits)
+      {
+        return;
+      }
+      int64_t* fill = this->ChunkCount.data();
+      std::copy(this->TileStart.begin(), this->TileStart.end() - 1, fill);
+      if (!this->Ahead)
+      {
+        this->Ahead.reset(new RasterThread);
+      }
+      this->Ahead->Fragments = 0;
+      this->Ahead->Batch.SawOpaque = false;
+      // Caught up with the sort: raster the tile with the most items waiting
+      // (a prefix of its list, which grows in order; front to back, the rest
+      // composites under it later), at most 256 of them, 32 at a time, and
+      // none more once the sort is done, so that the sort's end waits little
+      // (SPX's large tetrahedra made 256 of them ~2 ms).  Whether there was
+      // one worth it.
+      auto rasterAhead = [&] {
+        int best = -1;
+        int64_t most = 63;
+        for (int tile = 0; tile < ntiles; ++tile)
+        {
+          if (fill[tile] - this->TileFrom[tile] > most)
+          {
+            most = fill[tile] - this->TileFrom[tile];
+            best = tile;
+          }
+        }
+        if (best < 0)
+        {
+          return false;
+        }
+        const int32_t end = this->TileFrom[best] + static_cast<int32_t>(std::min<int64_t>(most, 256));
+        int32_t at = this->TileFrom[best];
+        while (at < end)
+        {
+          const int32_t next = std::min(end, at + 32);
+          RasterTileItems(ctx, *this->Ahead, best, at, next);
+          at = next;
+          if (sort->PeekOrder() >= nt)
+          {
+            break;
+          }
+        }
+        this->Ahead->Batch.Flush(tf, rgba);
+        this->TileFrom[best] = at;
+        return true;
+      };
+      for (vtkIdType done = 0; done < nt;)
+      {
+        vtkIdType ready = sort->PeekOrder();
+        if (ready <= done)
+        {
+          if (rasterAhead())
+          {
+            continue;
+          }
+          ready = sort->WaitForOrder(done);
+        }
+        binEntries(done, ready, fill);
+        done = ready;
+      }
+      binned = true;
+    });
+    sort->ComputeOrder(mesh, view, this->Order);
+    const bool concurrent = !sort->ConcurrentWorkPending();
+    for (int c = 0; c < 5; ++c)
+    {
+      stats.ClassCounts[c] = classes.ClassCounts[c];
+    }
+    stats.Triangles = classes.Triangles;
+    sort->SetRayConstraints(nullptr);
+    stats.RayConstraints = static_cast<vtkIdType>(this->Constraints.size());
+    stats.CycleBreaks = sort->GetNumberOfCycleBreaks();
+    stats.SortSeconds = Now() - t0 - boxesSeconds;
+    if (this->Progress)
+    {
+      this->Progress(0.3);
+    }
+
+    // Bin the order into tiles, if the sort had no serial phase to do it in:
+    // the order cut into chunks, counted per tile in parallel; each chunk
+    // then writes its entries after those of the chunks before it, so every
+    // tile's list is in the visibility order.
+    t0 = Now();
+    const vtkIdType norder = static_cast<vtkIdType>(this->Order.size());
+    if (concurrent && !fits)
     {
       error = "too many tile entries";
       return false;
     }
-    // Where chunk c's entries of each tile start.
-    for (int tile = 0; tile < ntiles; ++tile)
+    if (!binned)
     {
-      int64_t at = this->TileStart[tile];
+      const vtkIdType chunks = std::min<vtkIdType>(64, std::max<vtkIdType>(1, norder / 4096));
+      const vtkIdType chunk = (norder + chunks - 1) / chunks;
+      this->ChunkCount.assign(static_cast<size_t>(chunks) * ntiles, 0);
+      std::vector<vtkIdType> renderedIn(chunks, 0);
+      std::vector<std::array<int, 4>> coveredIn(chunks, { { width, height, -1, -1 } });
+      vtkSMPTools::For(0, chunks, 1, [&](vtkIdType cb, vtkIdType ce) {
+        for (vtkIdType c = cb; c < ce; ++c)
+        {
+          const vtkIdType end = std::min(norder, (c + 1) * chunk);
+          coverage(c * chunk, end, [&](vtkIdType i) {
+            // The boxes are read in visibility order, scattered: fetch ahead.
+            __builtin_prefetch(&this->PixelBox[4 * this->Order[std::min(i + 32, end - 1)]]);
+            return this->Order[i];
+          }, &this->ChunkCount[c * ntiles], renderedIn[c], coveredIn[c].data());
+        }
+      });
+      std::vector<int64_t> total(ntiles, 0);
       for (vtkIdType c = 0; c < chunks; ++c)
       {
-        const int64_t v = this->ChunkCount[c * ntiles + tile];
-        this->ChunkCount[c * ntiles + tile] = at;
-        at += v;
+        rendered += renderedIn[c];
+        cover[0] = std::min(cover[0], coveredIn[c][0]);
+        cover[1] = std::min(cover[1], coveredIn[c][1]);
+        cover[2] = std::max(cover[2], coveredIn[c][2]);
+        cover[3] = std::max(cover[3], coveredIn[c][3]);
+        for (int tile = 0; tile < ntiles; ++tile)
+        {
+          total[tile] += this->ChunkCount[c * ntiles + tile];
+        }
       }
-    }
-    vtkSMPTools::For(0, chunks, 1, [&](vtkIdType cb, vtkIdType ce) {
-      for (vtkIdType c = cb; c < ce; ++c)
+      if (!tileStarts(total.data()))
       {
-        binEntries(c * chunk, std::min(norder, (c + 1) * chunk), &this->ChunkCount[c * ntiles]);
+        error = "too many tile entries";
+        return false;
       }
-    });
+      // Where chunk c's entries of each tile start.
+      for (int tile = 0; tile < ntiles; ++tile)
+      {
+        int64_t at = this->TileStart[tile];
+        for (vtkIdType c = 0; c < chunks; ++c)
+        {
+          const int64_t v = this->ChunkCount[c * ntiles + tile];
+          this->ChunkCount[c * ntiles + tile] = at;
+          at += v;
+        }
+      }
+      vtkSMPTools::For(0, chunks, 1, [&](vtkIdType cb, vtkIdType ce) {
+        for (vtkIdType c = cb; c < ce; ++c)
+        {
+          binEntries(c * chunk, std::min(norder, (c + 1) * chunk), &this->ChunkCount[c * ntiles]);
+        }
+      });
+    }
+    std::copy(cover, cover + 4, stats.CoveredBox);
+    stats.RenderedTetrahedra = rendered;
+    stats.BinSeconds = Now() - t0;
+    return true;
+  };
+  if (reuse)
+  {
+    // The last frame's order and tiles, none of them rasterized yet.
+    this->TileFrom.assign(this->TileStart.begin(), this->TileStart.end() - 1);
+    ctx.TileStart = this->TileStart.data();
+    ctx.TileFrom = this->TileFrom.data();
+    ctx.TileItems = this->TileItems.data();
+    FrameStatistics cached = this->ViewStats;
+    cached.ProjectSeconds = stats.ProjectSeconds;
+    cached.SortSeconds = cached.BinSeconds = 0.0;
+    cached.ReusedView = true;
+    stats = cached;
   }
-  std::copy(cover, cover + 4, stats.CoveredBox);
-  stats.RenderedTetrahedra = rendered;
-  stats.BinSeconds = Now() - t0;
+  else if (!sortAndBin())
+  {
+    return false;
+  }
+  else
+  {
+    this->ViewStats = stats;
+  }
+  this->View = key;
+  this->ViewValid = true;
   if (this->Progress)
   {
     this->Progress(0.4);

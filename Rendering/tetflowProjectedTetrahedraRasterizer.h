@@ -54,6 +54,7 @@ struct FrameStatistics
   double CompositeSeconds = 0;       // the boards' layers through the network (R > 1)
   int CoveredBox[4] = { 0, 0, -1, -1 };  // pixels x0 y0 x1 y1 (inclusive) that may be non-empty
   std::string SortName;
+  bool ReusedView = false;  // the projection, order and tiles were the last frame's (same view)
 };
 
 class ProjectedTetrahedraRasterizer
@@ -74,6 +75,13 @@ public:
     float* rgba, FrameStatistics& stats, std::string& error, const double* clipBox = nullptr);
 
   int TileSize = 64;
+  /** Whether a frame whose view is the last frame's reuses its projection,
+   *  visibility order and tile lists, rendering only steps III-VI again:
+   *  the same mesh (PreparedMesh::Serial), sort (object and modification
+   *  time), projection matrix, image size and tile size, bit for bit.  What
+   *  may differ is what those steps read afresh: the transfer function, the
+   *  depth buffer and the clip box.  The image is the same bits as without. */
+  bool ReuseUnchangedView = true;
   /** The widest and tallest image (the pixel boxes are 16-bit). */
   static constexpr int MaxImageSide = 32767;
   /** Bytes held by the per-frame buffers (kept between frames). */
@@ -100,6 +108,24 @@ private:
   std::unique_ptr<TileThreads> Tiles;   // the tile workers' batches and scratch
   std::vector<int64_t> ChunkCount;  // binning: per chunk of the order and tile
   std::vector<float> RayLength, MinT, MaxT;
+
+  // What the buffers above hold the projection, order and tiles of (valid
+  // only after a frame that made them all), and that frame's statistics
+  // of them.
+  struct ViewKey
+  {
+    uint64_t MeshSerial = 0;
+    const void* Sort = nullptr;
+    vtkMTimeType SortTime = 0;
+    double Projection[16] = {};
+    double Eye[3] = {}, Direction[3] = {};
+    int Width = 0, Height = 0, TileSize = 0;
+    bool Parallel = false;
+    bool operator==(const ViewKey& o) const;
+  };
+  bool ViewValid = false;
+  ViewKey View;
+  FrameStatistics ViewStats;
 };
 
 }

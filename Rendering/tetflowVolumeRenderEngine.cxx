@@ -293,6 +293,7 @@ bool VolumeRenderEngine::RenderFrame(vtkVolumeProperty* property, vtkCamera* cam
     this->BoardStats.assign(1, FrameStatistics());
     this->BoardOrder.assign(1, 0);
     this->LoadBalance = this->ReplicationFactor = 1.0;
+    this->Rasterizer.ReuseUnchangedView = this->ReuseUnchangedView;
     const bool ok = this->Rasterizer.Render(mesh, this->TF, this->Sorts[this->SortFor(mesh, this->SortReason)], camera,
       modelToWorld, width, height, depth, rgba, this->BoardStats[0], error,
       this->ClipBox.size() == 6 ? this->ClipBox.data() : nullptr);
@@ -320,6 +321,7 @@ bool VolumeRenderEngine::RenderFrame(vtkVolumeProperty* property, vtkCamera* cam
   {
     this->Boards[r]->Camera->DeepCopy(camera);
     this->Boards[r]->Error.clear();
+    this->Boards[r]->Rasterizer.ReuseUnchangedView = this->ReuseUnchangedView;
   }
   vtkSMPTools::For(0, R, 1, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType r = begin; r < end; ++r)
@@ -389,8 +391,10 @@ bool VolumeRenderEngine::RenderFrame(vtkVolumeProperty* property, vtkCamera* cam
   FrameStatistics total;
   total.Tetrahedra = mesh.NumberOfTets;
   total.SortName = this->BoardStats[0].SortName;
+  total.ReusedView = true;  // by every board
   for (const FrameStatistics& b : this->BoardStats)
   {
+    total.ReusedView = total.ReusedView && b.ReusedView;
     total.RenderedTetrahedra += b.RenderedTetrahedra;
     for (int c = 0; c < 5; ++c)
     {

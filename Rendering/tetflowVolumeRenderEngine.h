@@ -58,6 +58,10 @@ public:
     bool checkClipping);
 
   SortMethod Method = SortMethod::Automatic;
+  /** A frame of the last frame's view reuses its projection, order and
+   *  tiles (ProjectedTetrahedraRasterizer::ReuseUnchangedView), on every
+   *  board. */
+  bool ReuseUnchangedView = true;
   /** With one renderer: the box (xmin, xmax, ymin, ymax, zmin, zmax) every
    *  ray segment is clipped to, as a board of a partition clips to its
    *  region (a distributed board, vtkPCompositionNetworkImageFilter); empty

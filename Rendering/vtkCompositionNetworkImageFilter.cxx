@@ -467,6 +467,7 @@ bool vtkCompositionNetworkImageFilter::RenderTetrahedra(vtkUnstructuredGrid* tet
     FitClippingRange(camera, fitBounds, this->ModelMatrix);
   }
   this->Engine->Method = static_cast<tetflow::SortMethod>(this->SortMethod);
+  this->Engine->ReuseUnchangedView = this->ReuseUnchangedView;
   this->Engine->NumberOfRenderers = this->NumberOfRenderers;
   this->Engine->PartitionMethod = this->PartitionMethod;
   this->Engine->PartitionCost = this->PartitionCost;
@@ -599,6 +600,10 @@ bool vtkCompositionNetworkImageFilter::UsesAVX2Kernels()
 {
   return tetflow::UsesAVX2();
 }
+bool vtkCompositionNetworkImageFilter::GetReusedView()
+{
+  return this->Engine->Stats.ReusedView;
+}
 vtkIdType vtkCompositionNetworkImageFilter::GetNumberOfCycleBreaks()
 {
   return this->Engine->Stats.CycleBreaks;
@@ -656,6 +661,7 @@ void vtkCompositionNetworkImageFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SortMethod: " << this->SortMethod << "\n";
   os << indent << "ResetClippingRange: " << this->ResetClippingRange << "\n";
   os << indent << "FitCamera: " << this->FitCamera << "\n";
+  os << indent << "ReuseUnchangedView: " << this->ReuseUnchangedView << "\n";
   os << indent << "PartitionCost: " << this->PartitionCost << "\n";
   os << indent << "NetworkTiming: " << this->NetworkTiming << "\n";
   os << indent << "NetworkTopology: " << vtkCompositionNetworkSimulator::GetTopologyName(this->Engine->Network->GetTopology())

@@ -188,7 +188,22 @@ public:
   ///@}
 
   ///@{
+  /** Whether a frame whose view is the last frame's (the same camera,
+   *  model matrix, image size, sort and mesh, bit for bit) reuses that
+   *  frame's projection, visibility order and tile lists, so that only the
+   *  scan conversion and the integrals run again: editing the transfer
+   *  function with the camera still.  The image is the same bits either
+   *  way.  Default on. */
+  vtkSetMacro(ReuseUnchangedView, bool);
+  vtkGetMacro(ReuseUnchangedView, bool);
+  vtkBooleanMacro(ReuseUnchangedView, bool);
+  ///@}
+
+  ///@{
   /** Statistics of the last frame. */
+  /** Whether it reused the frame before's projection, order and tiles (on
+   *  every board); its sort and binning times are then 0. */
+  bool GetReusedView();
   vtkIdType GetNumberOfTetrahedra();
   vtkIdType GetNumberOfRenderedTetrahedra();
   /** Tetrahedra per Shirley-Tuchman class 1..4; 0: clipped by the near plane. */
@@ -308,6 +323,7 @@ protected:
   int SortMethod = SORT_AUTOMATIC;
   bool ResetClippingRange = true;
   bool FitCamera = false;
+  bool ReuseUnchangedView = true;
   double PreprocessTime = 0.0;
   // The grey ramp used without a property or functions (in-process only).
   vtkNew<vtkVolumeProperty> DefaultProperty;

@@ -94,6 +94,7 @@ bool vtkCompositionNetworkVolumeMapper::RenderImage(
     return false;
   }
   this->Engine->Method = static_cast<tetflow::SortMethod>(this->SortMethod);
+  this->Engine->ReuseUnchangedView = this->ReuseUnchangedView;
   this->Engine->NumberOfRenderers = this->NumberOfRenderers;
   this->InvokeEvent(vtkCommand::VolumeMapperRenderStartEvent, nullptr);
   const bool ok = this->Engine->Render(
@@ -243,6 +244,10 @@ vtkIdType vtkCompositionNetworkVolumeMapper::GetClassCount(int c)
 {
   return (c >= 0 && c <= 4) ? this->Engine->Stats.ClassCounts[c] : 0;
 }
+bool vtkCompositionNetworkVolumeMapper::GetReusedView()
+{
+  return this->Engine->Stats.ReusedView;
+}
 vtkIdType vtkCompositionNetworkVolumeMapper::GetNumberOfFragments()
 {
   return this->Engine->Stats.Fragments;
@@ -271,4 +276,5 @@ void vtkCompositionNetworkVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfRenderers: " << this->NumberOfRenderers << "\n";
   os << indent << "SortMethod: " << this->SortMethod << "\n";
+  os << indent << "ReuseUnchangedView: " << this->ReuseUnchangedView << "\n";
 }

@@ -58,7 +58,19 @@ public:
   ///@}
 
   ///@{
+  /** As vtkCompositionNetworkImageFilter's: a render of the last render's
+   *  view (camera, volume matrix, window size) reuses its projection, order
+   *  and tiles, so that editing the transfer function with the camera still
+   *  redoes only the scan conversion and the integrals.  Default on. */
+  vtkSetMacro(ReuseUnchangedView, bool);
+  vtkGetMacro(ReuseUnchangedView, bool);
+  vtkBooleanMacro(ReuseUnchangedView, bool);
+  ///@}
+
+  ///@{
   /** Statistics of the last frame. */
+  /** Whether it reused the render before's projection, order and tiles. */
+  bool GetReusedView();
   vtkIdType GetClassCount(int projectionClass);
   vtkIdType GetNumberOfFragments();
   double GetFrameTime();
@@ -87,6 +99,7 @@ protected:
 
   int NumberOfRenderers = 1;
   int SortMethod = 0;
+  bool ReuseUnchangedView = true;
 
 private:
   std::unique_ptr<tetflow::VolumeRenderEngine> Engine;

@@ -68,6 +68,7 @@ tetflow_python_test(Python.ExampleSurfacesAndVolume TestSurfacesAndVolumeExample
 tetflow_python_test(Python.ScalarAndVectorPaths TestScalarAndVectorPaths.py)
 tetflow_python_test(Python.RendererInvarianceSPX TestRendererInvariance.py spx)
 tetflow_python_test(Python.RendererInvarianceOxygenPost TestRendererInvariance.py post)
+tetflow_python_test(Python.ReusedView TestReusedView.py)
 
 # C++ unit test of the header-only ray-segment kernels.
 add_executable(TestRaySegmentIntegral Cxx/TestRaySegmentIntegral.cxx)

@@ -53,3 +53,20 @@ corners = [rgba.GetComponent(j * 48 + i, 3) for j in (0, 47) for i in (0, 47)] i
 check(rgba is not None and centre > 0.05 and max(corners) == 0.0,
       "TetFlowRender with its defaults: the data fitted in the image (centre alpha %.3f, corners %s)"
       % (centre, corners))
+# The unit distance edited with the view still: the frame (which reuses the
+# last one's order and tiles, ReuseUnchangedView being on by default; the
+# plugin's classes are not wrapped here, so TestReusedView checks that part)
+# is the image of a render with ReuseUnchangedView 0.
+from vtkmodules.util import numpy_support as ns
+before = ns.vtk_to_numpy(rgba).copy()
+render.ScalarOpacityUnitDistance = 0.5
+render.UpdatePipeline()
+edited = ns.vtk_to_numpy(servermanager.Fetch(render).GetPointData().GetArray("RGBA"))
+fresh = pvs.TetFlowRender(Input=elevation, ReuseUnchangedView=0, ScalarOpacityUnitDistance=0.5)
+fresh.Scalars = ["POINTS", "Elevation"]
+fresh.Size = [48, 48]
+fresh.UpdatePipeline()
+unreused = ns.vtk_to_numpy(servermanager.Fetch(fresh).GetPointData().GetArray("RGBA"))
+check(edited[:, 3].max() > before[:, 3].max() and (edited == unreused).all(),
+      "TetFlowRender after an edit of the unit distance (max alpha %.3f -> %.3f): the image of ReuseUnchangedView 0, "
+      "bit for bit" % (before[:, 3].max(), edited[:, 3].max()))
