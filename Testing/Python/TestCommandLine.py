@@ -200,6 +200,8 @@ with tempfile.TemporaryDirectory() as tmp:
               and ours["seconds_per_frame"] == min(ours["rounds_seconds_per_frame"])
               and theirs["time_vs_tetflow"] == theirs["seconds_per_frame"] / ours["seconds_per_frame"],
               "bench --rounds: each mapper's best round, the ratios between best rounds")
+        check(ours["frames_reusing_the_view"] == 0,
+              "bench: every timed frame a full one (one view a round, yet none reused the frame before's)")
     rc, so, se = tetflow("bench", spx, "--mappers", "tetflow,raycast", "--frames", "2", "--size", "64x64",
                          "--rounds", "2", "--interleave", "--json", bench)
     check(rc == 0, "bench --interleave runs (%s)" % se.strip()[-200:])
@@ -210,6 +212,20 @@ with tempfile.TemporaryDirectory() as tmp:
               and len(theirs["rounds_seconds_per_frame"]) == 2 and ours["fragments_per_tet"] > 0
               and theirs["time_vs_tetflow"] == theirs["seconds_per_frame"] / ours["seconds_per_frame"],
               "bench --interleave: every mapper's frames of each round, the ratios between best rounds")
+    rc, so, se = tetflow("bench", spx, "--recolor", "--mappers", "tetflow,projected", "--frames", "2", "--size",
+                         "64x64", "--json", bench)
+    check(rc == 0, "bench --recolor runs (%s)" % se.strip()[-200:])
+    if rc == 0:
+        row = json.load(open(bench))["results"][0]
+        m = row["mappers"]
+        check(row["recolor"] and "the opacity map edited" in so and sorted(m) == ["projected", "tetflow", "tetflow-full"]
+              and m["tetflow"]["frames_reusing_the_view"] == 2 and m["tetflow-full"]["frames_reusing_the_view"] == 0
+              and m["tetflow"]["fragments_per_tet"] == m["tetflow-full"]["fragments_per_tet"] > 0
+              and m["projected"]["frames"] == 2,
+              "bench --recolor: TetFlow's frames reuse the view, tetflow-full's do not, the same fragments")
+    bad("bench --recolor with --rounds", "bench", spx, "--recolor", "--rounds", "2",
+        says="--rounds: not used with --recolor")
+    bad("bench --recolor and --sorts", "bench", spx, "--recolor", "--sorts", says="one at a time")
     rc, so, se = tetflow("bench", spx, "--multisamples", "-1")
     check(rc == 2 and se.startswith("tetflow: error:") and "multisamples" in se, "bench: bad --multisamples")
     rc, so, se = tetflow("bench", spx, "--rounds", "0")

@@ -61,11 +61,15 @@ def load(name):
     return os.path.basename(name), tets
 
 
-def make_mapper(kind, tets):
+def make_mapper(kind, tets, reuse=False):
+    """A mapper of kind on tets; TetFlow's reuses an unchanged view's order
+    only if reuse (the timing modes turn it off: each frame is a full one,
+    whatever the views)."""
     import vtk
     import tetflow
     if kind == "tetflow":
         m = tetflow.vtkCompositionNetworkVolumeMapper()
+        m.SetReuseUnchangedView(reuse)
     elif kind == "raycast":
         m = vtk.vtkUnstructuredGridVolumeRayCastMapper()
         m.SetRayIntegrator(vtk.vtkUnstructuredGridLinearRayIntegrator())
@@ -111,10 +115,10 @@ class MapperWindow:
     for every mapper (with Mesa's software rasterizer ~7 ms a frame at
     512x512)."""
 
-    def __init__(self, kind, tets, prop, size, frames, multisamples=0):
+    def __init__(self, kind, tets, prop, size, frames, multisamples=0, reuse=False):
         import vtk
-        self.kind, self.tets, self.frames = kind, tets, frames
-        self.mapper = make_mapper(kind, tets)
+        self.kind, self.tets, self.frames, self.prop = kind, tets, frames, prop
+        self.mapper = make_mapper(kind, tets, reuse)
         vol = vtk.vtkVolume()
         vol.SetMapper(self.mapper)
         vol.SetProperty(prop)
@@ -133,7 +137,7 @@ class MapperWindow:
         self.cam.Zoom(1.3)
         self.ren.ResetCameraClippingRange()
         self.win.Render()  # warm-up: caches, not timed
-        self.times, self.fragments = [], 0
+        self.times, self.fragments, self.edits, self.reused = [], 0, 0, 0
 
     def frame(self):
         """The next view (the camera turned by 360/frames degrees), timed."""
@@ -142,8 +146,28 @@ class MapperWindow:
         t0 = time.perf_counter()
         self.win.Render()
         self.times.append(time.perf_counter() - t0)
+        self.count_tetflow_frame()
+
+    def count_tetflow_frame(self):
         if self.kind == "tetflow":
             self.fragments += self.mapper.GetNumberOfFragments()
+            self.reused += bool(self.mapper.GetReusedView())
+
+    def recolor_frame(self):
+        """The same view after an edit of the opacity map (its values scaled
+        by 0.8, then back), timed."""
+        otf = self.prop.GetScalarOpacity()
+        factor = 0.8 if self.edits % 2 == 0 else 1.25
+        self.edits += 1
+        for i in range(otf.GetSize()):
+            node = [0.0] * 4
+            otf.GetNodeValue(i, node)
+            node[1] *= factor
+            otf.SetNodeValue(i, node)
+        t0 = time.perf_counter()
+        self.win.Render()
+        self.times.append(time.perf_counter() - t0)
+        self.count_tetflow_frame()
 
     def result(self):
         """The frames timed since the last result, summed up (and forgotten)."""
@@ -156,6 +180,10 @@ class MapperWindow:
             # Beyond the input: the renderer's tables and buffers, and step I's copy.
             result["renderer_bytes_per_tet"] = self.mapper.GetRendererMemory() / n
             result["preprocessed_bytes_per_tet"] = self.mapper.GetPreprocessedMeshMemory() / n
+            # (Its last view's projection, order and tiles reused: only in
+            # --recolor, the timing modes' views always being made anew.)
+            result["frames_reusing_the_view"] = self.reused
+        self.reused = 0
         self.times, self.fragments = [], 0
         return result
 
@@ -210,6 +238,7 @@ def boards_sweep(label, tets, prop, size, frames, boards_list, cost=1):
         f.SetSize(*size)
         f.SetNumberOfRenderers(R)
         f.SetPartitionCost(cost)
+        f.SetReuseUnchangedView(False)
         cam = make_camera(tets.GetBounds(), size[0], size[1], 30, 20, 1.3)
         f.SetCamera(cam)
         f.Update()  # warm-up: partition and caches
@@ -318,6 +347,7 @@ def sorts_bench(label, tets, frames):
         f.SetVolumeProperty(prop)
         f.SetSortMethod(method)
         f.SetSize(256, 256)
+        f.SetReuseUnchangedView(False)
         times = []
         for k in range(frames + 1):
             f.SetCamera(make_camera(b, 256, 256, 30.0 + 360.0 * k / frames, 20.0))
@@ -340,16 +370,48 @@ def sorts_bench(label, tets, frames):
     return row
 
 
+def recolor_bench(label, tets, size, frames, kinds, multisamples=0):
+    """Frames that edit the opacity map under a still camera (what a user
+    editing the maps waits for): each mapper in its own window with its own
+    property, their frames taking turns, TetFlow as it renders by default
+    (the view's order and tiles reused) and with ReuseUnchangedView off."""
+    from .scene import default_property
+    n = tets.GetNumberOfCells()
+    entries = [(kind, kind) for kind in kinds]
+    if "tetflow" in kinds:
+        entries.insert(kinds.index("tetflow") + 1, ("tetflow-full", "tetflow"))
+    windows = [(name, MapperWindow(kind, tets, default_property(tets), size, frames, multisamples,
+                                   reuse=(name == "tetflow"))) for name, kind in entries]
+    for f in range(frames):
+        for k in range(len(windows)):
+            windows[(f + k) % len(windows)][1].recolor_frame()
+    row = {"dataset": label, "tetrahedra": n, "size": list(size), "multisamples": multisamples,
+           "window_seconds_per_frame": window_seconds(size, multisamples, 10), "rounds": 1, "interleaved": True,
+           "recolor": True, "mappers": {}}
+    for name, w in windows:
+        r = w.result()
+        r["tets_per_second"] = n / r["seconds_per_frame"]
+        row["mappers"][name] = r
+        w.close()
+    base = row["mappers"].get("tetflow")
+    if base:
+        for r in row["mappers"].values():
+            r["time_vs_tetflow"] = r["seconds_per_frame"] / base["seconds_per_frame"]
+    print_row(row)
+    return row
+
+
 def check_modes(args):
     """One mode at a time, and no option the mode would ignore (before
     anything else is checked or parsed)."""
-    modes = [name for name, on in (("--sorts", args.sorts), ("--boards", args.boards), ("--scaling", args.scaling))
-             if on]
+    modes = [name for name, on in (("--sorts", args.sorts), ("--boards", args.boards), ("--scaling", args.scaling),
+                                   ("--recolor", args.recolor)) if on]
     if len(modes) > 1:
         raise TetFlowError("%s: one at a time" % " and ".join(modes))
     mode = modes[0] if modes else None
-    readers = {"--size": (None, "--boards"), "--mappers": (None, "--scaling"), "--rounds": (None,),
-               "--interleave": (None,), "--multisamples": (None, "--scaling"), "--partition-cost": ("--boards",)}
+    readers = {"--size": (None, "--boards", "--recolor"), "--mappers": (None, "--scaling", "--recolor"),
+               "--rounds": (None,), "--interleave": (None,), "--multisamples": (None, "--scaling", "--recolor"),
+               "--partition-cost": ("--boards",)}
     given = {"--size": args.size, "--mappers": args.mappers, "--rounds": args.rounds,
              "--interleave": args.interleave or None, "--multisamples": args.multisamples,
              "--partition-cost": args.partition_cost}
@@ -398,6 +460,12 @@ def cmd_bench(args):
     results = []
     if args.scaling:
         write_results({"scaling": scaling(args.scaling, args.frames, kinds, args.multisamples)})
+        return 0
+    if args.recolor:
+        for name in (args.inputs or DEFAULT):
+            label, tets = load(name)
+            results.append(recolor_bench(label, tets, args.size, args.frames, kinds, args.multisamples))
+        write_results({"results": results})
         return 0
     if args.sorts:
         for name in (args.inputs or ["demo", "demo@2"]):
@@ -457,11 +525,13 @@ def print_row(row):
     print("%s: %d tetrahedra at %dx%d (window alone %.1f ms a frame, %d multisamples%s)" % (
         row["dataset"], row["tetrahedra"], row["size"][0], row["size"][1], 1e3 * row["window_seconds_per_frame"],
         row["multisamples"], (", best of %d rounds" % row["rounds"] if row["rounds"] > 1 else "") +
-        (", frames interleaved" if row.get("interleaved") else "")))
-    print("  %-10s %12s %14s %16s %10s %16s" % ("mapper", "s/frame", "x TetFlow time", "tets/s", "frags/tet",
+        (", frames interleaved" if row.get("interleaved") else "") +
+        (", the opacity map edited every frame, the camera still (tetflow-full: ReuseUnchangedView off)"
+         if row.get("recolor") else "")))
+    print("  %-12s %12s %14s %16s %10s %16s" % ("mapper", "s/frame", "x TetFlow time", "tets/s", "frags/tet",
                                                "bytes/tet"))
     for kind, r in row["mappers"].items():
-        print("  %-10s %12.4f %14.2f %16.0f %10s %16s" % (
+        print("  %-12s %12.4f %14.2f %16.0f %10s %16s" % (
             kind, r["seconds_per_frame"], r.get("time_vs_tetflow", float("nan")), r["tets_per_second"],
             "%.1f" % r["fragments_per_tet"] if "fragments_per_tet" in r else "-",
             "%.0f + %.0f" % (r["renderer_bytes_per_tet"], r["preprocessed_bytes_per_tet"])

@@ -538,6 +538,9 @@ def build_parser():
     b.add_argument("--sorts", action="store_true",
                    help="instead, the circumsphere sort against the topological sort on the Delaunay "
                         "tetrahedralization of each input's points (default inputs: demo demo@2)")
+    b.add_argument("--recolor", action="store_true",
+                   help="instead, frames that edit the opacity map with the camera still, the mappers taking "
+                        "turns; TetFlow also with ReuseUnchangedView off (tetflow-full)")
     e = sub.add_parser("estimate", help="the paper's PixelFlow performance estimate")
     e.add_argument("--preset", default="pixelflow")
     e.add_argument("--boards", type=int)
