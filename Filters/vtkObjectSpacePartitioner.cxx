@@ -180,6 +180,148 @@ struct Partition
     return (cut > x0 && cut < x1) ? cut : 0.5 * (x0 + x1);
   }
 
+  // The slabs' R - 1 cuts along axis over bounds (the cells' boxes' union):
+  // slab r takes one board's share of the cost left, BalancedCut(rest, box,
+  // axis, 1, R - r - 1) with box from the cut before and rest the cells
+  // ending above it, but from the cells sorted once (O(n log n + R log n),
+  // where R balanced cuts over the cells left were O(n R)).  Both sides'
+  // sums over rest are differences of sums over all cells: with lo the
+  // cut before, the cells of rest starting below x are those starting
+  // below x less those ending at or below lo (r > 0; at r = 0 rest is
+  // every cell), and those ending above x are all that do.  In the
+  // fractional cost a cell of rest spreads its cost evenly over its extent
+  // (the other axes span the bounds, so its share there is 1), and the
+  // cost below x is the cost of all the cells' parts below x less that
+  // below lo.  Summation order aside, the same cuts.
+  std::vector<double> SlabCuts(const double bounds[6], int axis, int R) const
+  {
+    const std::vector<double>& boxes = *this->CellBoxes;
+    const std::vector<double>& costs = *this->Costs;
+    const size_t n = costs.size();
+    const double x0 = bounds[2 * axis], x1 = bounds[2 * axis + 1];
+    // Per cell (start, end, cost), by start and by end, with prefix sums:
+    // of cost; for the fractional model also of density = cost / width and
+    // of density * (start - x0), over the cells of positive width; cells of
+    // no width along the axis weigh their whole cost on the side their
+    // start is on.
+    struct Extent
+    {
+      double Start, End, Cost;
+    };
+    std::vector<Extent> byStart(n);
+    for (size_t c = 0; c < n; ++c)
+    {
+      byStart[c] = { boxes[6 * c + 2 * axis], boxes[6 * c + 2 * axis + 1], costs[c] };
+    }
+    std::vector<Extent> byEnd = byStart;
+    std::sort(byStart.begin(), byStart.end(), [](const Extent& a, const Extent& b) { return a.Start < b.Start; });
+    std::sort(byEnd.begin(), byEnd.end(), [](const Extent& a, const Extent& b) { return a.End < b.End; });
+    auto sums = [&](const std::vector<Extent>& cells, std::vector<double>& cost, std::vector<double>& density,
+                  std::vector<double>& moment, std::vector<double>& flat) {
+      cost.assign(n + 1, 0.0);
+      density.assign(n + 1, 0.0);
+      moment.assign(n + 1, 0.0);
+      flat.assign(n + 1, 0.0);
+      for (size_t k = 0; k < n; ++k)
+      {
+        const Extent& e = cells[k];
+        const double width = e.End - e.Start;
+        const double d = width > 0.0 ? e.Cost / width : 0.0;
+        cost[k + 1] = cost[k] + e.Cost;
+        density[k + 1] = density[k] + d;
+        moment[k + 1] = moment[k] + d * (e.Start - x0);
+        flat[k + 1] = flat[k] + (width > 0.0 ? 0.0 : e.Cost);
+      }
+    };
+    std::vector<double> startCost, startDensity, startMoment, startFlat, endCost, endDensity, endMoment, endFlat;
+    sums(byStart, startCost, startDensity, startMoment, startFlat);
+    sums(byEnd, endCost, endDensity, endMoment, endFlat);
+    // Cells starting below x; ending at or below x (and below x).
+    auto startingBelow = [&](double x) {
+      return static_cast<size_t>(std::lower_bound(byStart.begin(), byStart.end(), x,
+                                   [](const Extent& e, double v) { return e.Start < v; }) - byStart.begin());
+    };
+    auto endingAtOrBelow = [&](double x) {
+      return static_cast<size_t>(std::upper_bound(byEnd.begin(), byEnd.end(), x,
+                                   [](double v, const Extent& e) { return v < e.End; }) - byEnd.begin());
+    };
+    auto endingBelow = [&](double x) {
+      return static_cast<size_t>(std::lower_bound(byEnd.begin(), byEnd.end(), x,
+                                   [](const Extent& e, double v) { return e.End < v; }) - byEnd.begin());
+    };
+    // Fractional: the cost of every cell's part below x (a cell of no width
+    // wholly, if it starts below x; if orEqual, at or below x).
+    auto partBelow = [&](double x, bool orEqual) {
+      const size_t s = orEqual ? std::upper_bound(byStart.begin(), byStart.end(), x,
+                                   [](double v, const Extent& e) { return v < e.Start; }) - byStart.begin()
+                               : startingBelow(x);
+      const size_t e = endingBelow(x);
+      // The cells ended below x count whole; those started and not ended,
+      // density * (x - start).  (Relative to x0, where the sums are.)
+      const double u = x - x0;
+      const double straddling = u * (startDensity[s] - endDensity[e]) - (startMoment[s] - endMoment[e]);
+      return (endCost[e] - endFlat[e]) + std::max(0.0, straddling) + startFlat[s];
+    };
+    // (startMoment is over the starts' order, endMoment over the ends',
+    // but both sum density * (start - x0): the difference is over the
+    // cells started and not ended.)
+    const double total = startCost[n];
+    const double fractionalTotal = (endCost[n] - endFlat[n]) + startFlat[n];
+    std::vector<double> cuts;
+    double lo = x0;
+    for (int r = 0; r < R - 1; ++r)
+    {
+      const int right = R - r - 1;
+      const size_t removed = r == 0 ? 0 : endingAtOrBelow(lo);
+      double cut;
+      if (removed == n)
+      {
+        cut = lo + (x1 - lo) * 1 / (1 + right);
+      }
+      else if (this->Fractional)
+      {
+        const double gone = r == 0 ? 0.0 : partBelow(lo, true);
+        auto balance = [&](double x) {
+          const double below = partBelow(x, false) - gone;
+          return below / 1 - (fractionalTotal - gone - below) / right;
+        };
+        double a = lo, b = x1;
+        for (int it = 0; it < 50; ++it)
+        {
+          const double m = 0.5 * (a + b);
+          (balance(m) < 0.0 ? a : b) = m;
+        }
+        cut = 0.5 * (a + b);
+      }
+      else
+      {
+        const double gone = endCost[removed];
+        double a = lo, b = x1;
+        for (int it = 0; it < 60; ++it)
+        {
+          const double m = 0.5 * (a + b);
+          const double below = startCost[startingBelow(m)] - gone;
+          const double above = total - endCost[endingAtOrBelow(m)];
+          if (below / 1 < above / right)
+          {
+            a = m;
+          }
+          else
+          {
+            b = m;
+          }
+        }
+        cut = 0.5 * (a + b);
+      }
+      if (removed != n && !(cut > lo && cut < x1))
+      {
+        cut = 0.5 * (lo + x1);
+      }
+      cuts.push_back(cut);
+      lo = cut;
+    }
+    return cuts;
+  }
 };
 }
 
@@ -340,18 +482,13 @@ int vtkObjectSpacePartitioner::RequestData(
     // Slab r takes one board's share of what is left, by the same balanced cut.
     double box[6];
     std::copy(bounds, bounds + 6, box);
-    std::vector<vtkIdType> rest = order;
-    for (int r = 0; r < R - 1; ++r)
+    for (const double cut : part.SlabCuts(bounds, axis, R))
     {
-      const double cut = part.BalancedCut(rest, box, axis, 1, R - r - 1);
       double slab[6];
       std::copy(box, box + 6, slab);
       slab[2 * axis + 1] = cut;
       part.Boxes.insert(part.Boxes.end(), slab, slab + 6);
       box[2 * axis] = cut;
-      rest.erase(std::remove_if(rest.begin(), rest.end(),
-                   [&](vtkIdType c) { return boxes[6 * c + 2 * axis + 1] <= cut; }),
-        rest.end());
     }
     part.Boxes.insert(part.Boxes.end(), box, box + 6);
   }

@@ -83,3 +83,103 @@ for far in (1e308, float("inf")):
         p.Update()
         placed = sum(p.GetOutput().GetBlock(r).GetNumberOfCells() for r in range(R))
         check(placed >= 2, "unused points at +-%g, R=%d: both cells placed (%d)" % (far, R, placed))
+
+
+# The slabs' cuts against the definition, in numpy: slab r takes one board's
+# share of the cost left (the cells ending above the cut before), the cut
+# where the cost below it, alone, meets the cost above it over the R - r - 1
+# boards left, found by the same bisection; counted as whole cells (the cells
+# model) or as each cell's cost spread over its extent (the area model).
+def slab_cuts(lo_ax, hi_ax, cost, x0, x1, R, fractional):
+    cuts, left_from = [], x0
+    rest = np.ones(len(cost), dtype=bool)
+    for r in range(R - 1):
+        right = R - r - 1
+        a, b = left_from, x1
+        s, e, c = lo_ax[rest], hi_ax[rest], cost[rest]
+        if not len(c):
+            cut = left_from + (x1 - left_from) / (1 + right)
+        else:
+            width = e - s
+            frm = np.maximum(s, left_from)
+            w = np.where(width > 0, c * (e - frm) / np.where(width > 0, width, 1), c)
+            for _ in range(50 if fractional else 60):
+                m = 0.5 * (a + b)
+                if fractional:
+                    span = e - frm
+                    f = np.where(span > 0, np.clip((m - frm) / np.where(span > 0, span, 1), 0, 1), frm < m)
+                    go_up = (f * w).sum() - ((1 - f) * w).sum() / right < 0
+                else:
+                    go_up = c[s < m].sum() < c[e > m].sum() / right
+                if go_up:
+                    a = m
+                else:
+                    b = m
+            cut = 0.5 * (a + b)
+            if not (left_from < cut < x1):
+                cut = 0.5 * (left_from + x1)
+        cuts.append(cut)
+        rest &= hi_ax > cut
+        left_from = cut
+    return np.array(cuts)
+
+
+def quarter_area(P, C):
+    area = 0.0
+    for f in ((1, 2, 3), (0, 2, 3), (0, 1, 3), (0, 1, 2)):
+        a, b, c = P[C[:, f[0]]], P[C[:, f[1]]], P[C[:, f[2]]]
+        area = area + 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1)
+    return 0.25 * area
+
+
+def check_slab_cuts(label, grid, lo_c, hi_c, costs, Rs):
+    gb = np.array([lo_c.min(axis=0), hi_c.max(axis=0)]).T.ravel()
+    axis = int(np.argmax(gb[1::2] - gb[0::2]))
+    for model, cost in enumerate(costs):
+        for R in Rs:
+            p = tetflow.vtkObjectSpacePartitioner()
+            p.SetInputData(grid)
+            p.SetNumberOfRegions(R)
+            p.SetMethod(1)
+            p.SetCostModel(model)
+            p.Update()
+            got = np.array([ns.vtk_to_numpy(p.GetOutput().GetBlock(r).GetFieldData().GetArray("RegionBox"))[2 * axis + 1]
+                            for r in range(R - 1)])
+            want = slab_cuts(lo_c[:, axis], hi_c[:, axis], cost, gb[2 * axis], gb[2 * axis + 1], R, model == 1)
+            d = float(np.abs(got - want).max()) / (gb[2 * axis + 1] - gb[2 * axis])
+            # The cells model sums whole costs: the same cuts; the area model's
+            # sums differ in their rounding only.
+            check(d <= (0.0 if model == 0 else 1e-11),
+                  "%s, slabs, %s cost, R=%d: the cuts of the definition (%.1e of the extent)"
+                  % (label, ("cells", "area")[model], R, d))
+
+
+check_slab_cuts("Blunt Fin", tets, lo, hi, (np.ones(n), quarter_area(P, C)), (2, 7, 36))
+# Flat cells (no width along the cut axis) weigh wholly on the side of their
+# start; cells of no area cost nothing in the area model.
+rng = np.random.default_rng(7)
+pts = rng.random((400, 3)) * [10, 1, 1]
+cells = rng.integers(0, 400, (300, 4))
+flat = cells[:60]
+pts_flat = pts.copy()
+grid = vtk.vtkUnstructuredGrid()
+points = vtk.vtkPoints()
+points.SetDataTypeToDouble()
+# Sixty tetrahedra flattened onto planes x = 0, 1, ..., 9 (their points
+# copied there), the rest as drawn.
+allpts = [tuple(q) for q in pts]
+for k, c in enumerate(flat):
+    for j in range(4):
+        q = pts[c[j]].copy()
+        q[0] = float(k % 10)
+        allpts.append(tuple(q))
+        flat[k, j] = len(allpts) - 1
+cells[:60] = flat
+for q in allpts:
+    points.InsertNextPoint(*q)
+grid.SetPoints(points)
+for c in cells:
+    grid.InsertNextCell(vtk.VTK_TETRA, 4, [int(i) for i in c])
+Pq = np.array(allpts)
+check_slab_cuts("random tetrahedra, sixty flat", grid, Pq[cells].min(axis=1), Pq[cells].max(axis=1),
+                (np.ones(len(cells)), quarter_area(Pq, cells)), (2, 5, 13))
