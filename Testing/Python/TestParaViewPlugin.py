@@ -6,10 +6,12 @@ ParaView's own legacy reader), with ParaView's colour and opacity maps; its
 image equals the VTK build's (vtkCompositionNetworkImageFilter with the
 same transfer functions and camera) within 2e-6.  The other proxies
 (TetGen, CGAL, partition, TetGen reader) run in pvbatch too
-(ParaViewProxies.py)."""
+(ParaViewProxies.py), and the ParaView GUI renders TetFlowRender in its
+view (ParaViewGUI.py)."""
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -68,6 +70,36 @@ with tempfile.TemporaryDirectory() as tmp:
     print(p.stdout.strip())
     check(p.returncode == 0, "the plugin's meshing, partition and reader proxies work in pvbatch (%s)"
           % p.stderr.strip()[-300:])
+    # The ParaView GUI itself (paraview --script, under this test's X
+    # display), with settings of its own (no welcome dialog to wait on).
+    home = os.path.join(tmp, "home")
+    os.makedirs(os.path.join(home, ".config", "ParaView"))
+    with open(os.path.join(home, ".config", "ParaView", "ParaView5.11.0.ini"), "w") as f:
+        f.write("[General]\nGeneralSettings.ShowWelcomeDialog=false\n")
+    gui = os.path.join(os.path.dirname(os.path.abspath(__file__)), "ParaViewGUI.py")
+    p = subprocess.run(["paraview", "--script=" + gui, "--exit"], capture_output=True, text=True, timeout=600,
+                       env=dict(env, HOME=home, TETFLOW_GUI_OUT=tmp, TETFLOW_PARAVIEW_PLUGIN=plugin))
+    print(p.stdout.strip())
+    lines = p.stdout.splitlines()
+    check(p.returncode == 0 and "done" in lines and not any(x.startswith("FAILED") for x in lines)
+          and "Traceback" not in p.stdout + p.stderr,
+          "the ParaView GUI loads the plugin and renders TetFlowRender in its view (%s)"
+          % (p.stdout + p.stderr).strip()[-400:])
+    if os.environ.get("TETFLOW_KEEP_GUI_SHOT"):
+        shutil.copy(os.path.join(tmp, "gui.png"), os.environ["TETFLOW_KEEP_GUI_SHOT"])
+    if os.path.exists(os.path.join(tmp, "gui.png")):
+        r = vtk.vtkPNGReader()
+        r.SetFileName(os.path.join(tmp, "gui.png"))
+        r.Update()
+        w, h, _ = r.GetOutput().GetDimensions()
+        shot = ns.vtk_to_numpy(r.GetOutput().GetPointData().GetScalars()).reshape(h, w, -1)[..., :3]
+        # (The default grey ramp, premultiplied: the ball's brighter half
+        # reaches ~45 of 255.)
+        middle = shot[h // 3:2 * h // 3, w // 3:2 * w // 3]
+        lit = float((shot.max(axis=2) > 20).mean())
+        check(middle.max() >= 30 and lit >= 0.01 and shot[:5, :5].max() <= 5,
+              "the GUI's screenshot shows the ball over the black background (brightest %d in the middle third, "
+              "%.1f %% of the pixels above 20, corner %d)" % (middle.max(), 100 * lit, shot[:5, :5].max()))
     # The installed wrapper (the set-up installs before it tests): the plugin
     # comes from PV_PLUGIN_PATH, no --plugin.
     out = os.path.join(tmp, "wrapper.png")
