@@ -7,6 +7,7 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkInformation.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -30,6 +31,229 @@
 #include <sstream>
 
 vtkStandardNewMacro(vtkTetGenTetrahedralizer);
+
+namespace
+{
+// A lower bound on the tetrahedra TetGen makes inside a closed 2-manifold
+// surface that does not intersect itself (both checked before): each
+// region it meshes, over the smallest volume bound there (the global one,
+// or its region's), summed; a region without a bound counts none.
+//   The surface's edge-connected shells are oriented each by a walk across
+// its edges, and outward by the sign of its volume (its triangles' signed
+// volumes about its first point, precise far from the origin).  A point is
+// inside a shell where its winding number (the solid angles of the shell's
+// triangles, van Oosterom and Strackee's formula, over 4 pi) is 1, outside
+// where it is 0.  Shells cannot cross, so they nest: the regions TetGen
+// meshes are each shell's inside less its children's, the region of a
+// point is that of the smallest shell around it, and a hole empties its
+// region.  The quality bound only adds cells.  Returns 0 where no bound
+// applies or the shells cannot be oriented; enclosed: the volume meshed.
+double MeshedCellsAtLeast(vtkPolyData* surface, double maximumVolume, const std::vector<double>& holes,
+  const std::vector<double>& regions, double& enclosed)
+{
+  enclosed = 0.0;
+  bool bounded = maximumVolume > 0.0;
+  for (size_t r = 0; r + 5 <= regions.size(); r += 5)
+  {
+    bounded = bounded || regions[r + 4] > 0.0;
+  }
+  if (!bounded)
+  {
+    return 0.0;
+  }
+  const vtkIdType nt = surface->GetNumberOfPolys();
+  std::vector<std::array<vtkIdType, 3>> tri(nt);
+  {
+    vtkCellArray* polys = surface->GetPolys();
+    polys->InitTraversal();
+    vtkIdType n;
+    const vtkIdType* ids;
+    for (vtkIdType t = 0; polys->GetNextCell(n, ids); ++t)
+    {
+      tri[t] = { ids[0], ids[1], ids[2] };
+    }
+  }
+  // Each edge's two triangles: (low id, high id, triangle) sorted.
+  std::vector<std::array<vtkIdType, 3>> sides;
+  sides.reserve(3 * nt);
+  for (vtkIdType t = 0; t < nt; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType a = tri[t][k], b = tri[t][(k + 1) % 3];
+      sides.push_back({ std::min(a, b), std::max(a, b), t });
+    }
+  }
+  std::sort(sides.begin(), sides.end());
+  auto other = [&](vtkIdType t, vtkIdType a, vtkIdType b) {
+    const std::array<vtkIdType, 3> key = { std::min(a, b), std::max(a, b), -1 };
+    auto it = std::lower_bound(sides.begin(), sides.end(), key);
+    return (*it)[2] == t ? (*(it + 1))[2] : (*it)[2];
+  };
+  // Whether triangle t runs from a to b (as given).
+  auto runs = [&](vtkIdType t, vtkIdType a, vtkIdType b) {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (tri[t][k] == a && tri[t][(k + 1) % 3] == b)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  std::vector<int> shellOf(nt, -1);
+  std::vector<char> flipped(nt, 0);
+  std::vector<std::vector<vtkIdType>> shells;
+  for (vtkIdType seed = 0; seed < nt; ++seed)
+  {
+    if (shellOf[seed] >= 0)
+    {
+      continue;
+    }
+    const int s = static_cast<int>(shells.size());
+    shells.emplace_back(1, seed);
+    shellOf[seed] = s;
+    for (size_t i = 0; i < shells[s].size(); ++i)
+    {
+      const vtkIdType t = shells[s][i];
+      for (int k = 0; k < 3; ++k)
+      {
+        // t runs from a to b as oriented; its neighbour must run b to a.
+        vtkIdType a = tri[t][k], b = tri[t][(k + 1) % 3];
+        if (flipped[t])
+        {
+          std::swap(a, b);
+        }
+        const vtkIdType u = other(t, a, b);
+        const char flip = runs(u, a, b) ? 1 : 0;
+        if (shellOf[u] < 0)
+        {
+          shellOf[u] = s;
+          flipped[u] = flip;
+          shells[s].push_back(u);
+        }
+        else if (flipped[u] != flip)
+        {
+          return 0.0;  // not orientable (cannot be embedded without crossing itself)
+        }
+      }
+    }
+  }
+  const int ns = static_cast<int>(shells.size());
+  auto corners = [&](vtkIdType t, double (&p)[3][3]) {
+    surface->GetPoint(tri[t][0], p[0]);
+    surface->GetPoint(tri[t][flipped[t] ? 2 : 1], p[1]);
+    surface->GetPoint(tri[t][flipped[t] ? 1 : 2], p[2]);
+  };
+  std::vector<double> volume(ns, 0.0), box(6 * ns);
+  std::vector<char> inward(ns, 0);
+  for (int s = 0; s < ns; ++s)
+  {
+    double o[3], p[3][3];
+    surface->GetPoint(tri[shells[s][0]][0], o);
+    double* b = &box[6 * s];
+    b[0] = b[2] = b[4] = std::numeric_limits<double>::max();
+    b[1] = b[3] = b[5] = -std::numeric_limits<double>::max();
+    double six = 0.0;
+    for (const vtkIdType t : shells[s])
+    {
+      corners(t, p);
+      for (int k = 0; k < 3; ++k)
+      {
+        for (int d = 0; d < 3; ++d)
+        {
+          b[2 * d] = std::min(b[2 * d], p[k][d]);
+          b[2 * d + 1] = std::max(b[2 * d + 1], p[k][d]);
+          p[k][d] -= o[d];
+        }
+      }
+      six += p[0][0] * (p[1][1] * p[2][2] - p[1][2] * p[2][1]) - p[0][1] * (p[1][0] * p[2][2] - p[1][2] * p[2][0]) +
+        p[0][2] * (p[1][0] * p[2][1] - p[1][1] * p[2][0]);
+    }
+    inward[s] = six < 0.0;
+    volume[s] = std::fabs(six) / 6.0;
+  }
+  // Whether x is inside shell s.
+  auto inside = [&](const double x[3], int s) {
+    const double* b = &box[6 * s];
+    if (x[0] < b[0] || x[0] > b[1] || x[1] < b[2] || x[1] > b[3] || x[2] < b[4] || x[2] > b[5])
+    {
+      return false;
+    }
+    double angle = 0.0;
+    for (const vtkIdType t : shells[s])
+    {
+      double p[3][3], len[3];
+      corners(t, p);
+      for (int k = 0; k < 3; ++k)
+      {
+        for (int d = 0; d < 3; ++d)
+        {
+          p[k][d] -= x[d];
+        }
+        len[k] = std::sqrt(p[k][0] * p[k][0] + p[k][1] * p[k][1] + p[k][2] * p[k][2]);
+      }
+      auto dot = [&](int i, int j) { return p[i][0] * p[j][0] + p[i][1] * p[j][1] + p[i][2] * p[j][2]; };
+      const double det = p[0][0] * (p[1][1] * p[2][2] - p[1][2] * p[2][1]) -
+        p[0][1] * (p[1][0] * p[2][2] - p[1][2] * p[2][0]) + p[0][2] * (p[1][0] * p[2][1] - p[1][1] * p[2][0]);
+      angle += 2.0 * std::atan2(det, len[0] * len[1] * len[2] + dot(0, 1) * len[2] + dot(0, 2) * len[1] +
+                                       dot(1, 2) * len[0]);
+    }
+    const double winding = angle / (4.0 * vtkMath::Pi());
+    return std::fabs(inward[s] ? -winding : winding) > 0.5;
+  };
+  // The smallest shell around x other than `except`, or -1.
+  auto around = [&](const double x[3], int except) {
+    int best = -1;
+    for (int s = 0; s < ns; ++s)
+    {
+      if (s != except && (best < 0 || volume[s] < volume[best]) && inside(x, s))
+      {
+        best = s;
+      }
+    }
+    return best;
+  };
+  std::vector<double> regionVolume = volume, limit(ns, maximumVolume > 0.0 ? maximumVolume : HUGE_VAL);
+  for (int s = 0; s < ns; ++s)
+  {
+    double x[3];
+    surface->GetPoint(tri[shells[s][0]][0], x);
+    const int parent = around(x, s);
+    if (parent >= 0)
+    {
+      regionVolume[parent] -= volume[s];
+    }
+  }
+  std::vector<char> hole(ns, 0);
+  for (size_t h = 0; h + 3 <= holes.size(); h += 3)
+  {
+    const int s = around(&holes[h], -1);
+    if (s >= 0)
+    {
+      hole[s] = 1;
+    }
+  }
+  for (size_t r = 0; r + 5 <= regions.size(); r += 5)
+  {
+    const int s = around(&regions[r], -1);
+    if (s >= 0 && regions[r + 4] > 0.0)
+    {
+      limit[s] = std::min(limit[s], regions[r + 4]);
+    }
+  }
+  double cells = 0.0;
+  for (int s = 0; s < ns; ++s)
+  {
+    if (!hole[s])
+    {
+      enclosed += std::max(0.0, regionVolume[s]);
+      cells += std::max(0.0, regionVolume[s]) / limit[s];
+    }
+  }
+  return cells;
+}
+}
 
 void vtkTetGenTetrahedralizer::AddHole(double x, double y, double z)
 {
@@ -73,6 +297,23 @@ int vtkTetGenTetrahedralizer::RequestData(
     vtkErrorMacro("MaximumVolume must be 0 (no bound) or positive, not " << this->MaximumVolume << ".");
     return 0;
   }
+  for (size_t h = 0; h < this->Holes.size(); ++h)
+  {
+    if (!std::isfinite(this->Holes[h]))
+    {
+      vtkErrorMacro("Hole " << h / 3 << " has a coordinate that is not finite.");
+      return 0;
+    }
+  }
+  for (size_t r = 0; r < this->Regions.size(); ++r)
+  {
+    if (r % 5 < 4 && !std::isfinite(this->Regions[r]))
+    {
+      vtkErrorMacro("Region " << r / 5 << " has a " << (r % 5 < 3 ? "coordinate" : "attribute")
+                              << " that is not finite.");
+      return 0;
+    }
+  }
   if (!input || input->GetNumberOfPoints() < 4 || input->GetNumberOfPolys() < 4)
   {
     vtkErrorMacro("A closed surface needs at least 4 points and 4 triangles.");
@@ -112,81 +353,6 @@ int vtkTetGenTetrahedralizer::RequestData(
     vtkErrorMacro("The surface is not closed: " << open << " boundary edges and " << nonManifold
                                                 << " edges in more than two triangles.");
     return 0;
-  }
-
-  // A volume bound that asks for more cells than memory holds (or than
-  // TetGen's int counts) is refused here: TetGen out of memory frees its
-  // memory and throws, as on a self-intersecting surface (below), and the
-  // unwinding frees it again.  Without holes every shell's inside is
-  // meshed, so the largest shell's volume over the bound is a lower bound
-  // of the count (the quality bound only adds cells); a shell's volume is
-  // its triangles' signed volumes about its first point (precise far from
-  // the origin), which needs every edge used once each way.  TetGen and
-  // the output take ~300 bytes a cell.
-  if (this->MaximumVolume > 0.0 && this->Holes.empty())
-  {
-    bool oriented = true;
-    std::map<std::pair<vtkIdType, vtkIdType>, int> way;  // +1 a -> b (a < b), -1 b -> a
-    std::vector<vtkIdType> shell(np);                   // union-find of the points by triangle
-    std::iota(shell.begin(), shell.end(), 0);
-    auto find = [&](vtkIdType v) {
-      while (shell[v] != v)
-      {
-        v = shell[v] = shell[shell[v]];
-      }
-      return v;
-    };
-    polys->InitTraversal();
-    while (polys->GetNextCell(n, ids))
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        const vtkIdType u = ids[k], v = ids[(k + 1) % 3];
-        way[{ std::min(u, v), std::max(u, v) }] += u < v ? 1 : -1;
-        shell[find(u)] = find(v);
-      }
-    }
-    for (const auto& e : way)
-    {
-      oriented = oriented && e.second == 0;
-    }
-    if (oriented)
-    {
-      std::map<vtkIdType, std::pair<vtkIdType, double>> volume;  // shell -> (its first point, 6 x volume)
-      polys->InitTraversal();
-      while (polys->GetNextCell(n, ids))
-      {
-        auto& v = volume.emplace(find(ids[0]), std::make_pair(ids[0], 0.0)).first->second;
-        double o[3], a[3], b[3], c[3];
-        surface->GetPoint(v.first, o);
-        surface->GetPoint(ids[0], a);
-        surface->GetPoint(ids[1], b);
-        surface->GetPoint(ids[2], c);
-        for (int d = 0; d < 3; ++d)
-        {
-          a[d] -= o[d];
-          b[d] -= o[d];
-          c[d] -= o[d];
-        }
-        v.second += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-          a[2] * (b[0] * c[1] - b[1] * c[0]);
-      }
-      double largest = 0.0;
-      for (const auto& v : volume)
-      {
-        largest = std::max(largest, std::fabs(v.second.second) / 6.0);
-      }
-      const double cells = largest / this->MaximumVolume;
-      const double need = 300.0 * cells, available = tetflow::AvailableMemory();
-      if (cells > std::numeric_limits<int>::max() || (available > 0.0 && need > 0.8 * available))
-      {
-        vtkErrorMacro("MaximumVolume " << this->MaximumVolume << " asks for at least " << cells
-                                       << " tetrahedra (the largest shell encloses " << largest << "): about "
-                                       << need / 1e9 << " GB, with " << available / 1e9
-                                       << " GB available (and TetGen counts to 2^31).");
-        return 0;
-      }
-    }
   }
 
   // TetGen's input: points, one facet per triangle, holes, regions.
@@ -255,6 +421,24 @@ int vtkTetGenTetrahedralizer::RequestData(
     {
       vtkErrorMacro("The surface intersects itself (" << intersecting.numberoftrifaces
                                                       << " of its triangles cross others).");
+      return 0;
+    }
+  }
+
+  // A volume bound that asks for more cells than memory holds (or than
+  // TetGen's int counts) is refused here: TetGen out of memory frees its
+  // memory and throws, as on a self-intersecting surface (above), and the
+  // unwinding frees it again.  TetGen and the output take ~300 bytes a cell.
+  {
+    double enclosed = 0.0;
+    const double cells = MeshedCellsAtLeast(surface, this->MaximumVolume, this->Holes, this->Regions, enclosed);
+    const double need = 300.0 * cells, available = tetflow::AvailableMemory();
+    if (cells > std::numeric_limits<int>::max() || (available > 0.0 && need > 0.8 * available))
+    {
+      vtkErrorMacro("The volume bounds ask for at least " << cells << " tetrahedra (the regions meshed enclose "
+                                                           << enclosed << "): about " << need / 1e9 << " GB, with "
+                                                           << available / 1e9
+                                                           << " GB available (and TetGen counts to 2^31).");
       return 0;
     }
   }

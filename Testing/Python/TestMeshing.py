@@ -151,6 +151,69 @@ distant.SetMaximumVolume(1e-3)
 distant.Update()
 check(distant.GetOutput().GetNumberOfCells() > 1000,
       "TetGen: a unit sphere at 1e7 with a bound of 1e-3 is meshed (%d cells)" % distant.GetOutput().GetNumberOfCells())
+# The bound counts the regions TetGen meshes: shells nested, holes emptying
+# their regions, per-region bounds, shells given in either orientation.
+def balls(*radii):
+    parts = vtk.vtkAppendPolyData()
+    for radius in radii:
+        ball = vtk.vtkSphereSource()
+        ball.SetRadius(radius)
+        ball.SetThetaResolution(24)
+        ball.SetPhiResolution(24)
+        parts.AddInputConnection(ball.GetOutputPort())
+    parts.Update()
+    return parts.GetOutput()
+
+
+def tetgen(surface, bound, holes=(), regions=()):
+    t = tetflow.vtkTetGenTetrahedralizer()
+    t.SetInputData(surface)
+    t.SetMaximumVolume(bound)
+    for h in holes:
+        t.AddHole(*h)
+    for r in regions:
+        t.AddRegion(*r)
+    return t
+
+
+nested = balls(30.0, 1.0)
+# A hole between the shells leaves the inner ball alone: 4.2 / 1e-4 cells.
+t = tetgen(nested, 1e-4, holes=[(15, 0, 0)])
+t.Update()
+v3, _, _ = volumes(t.GetOutput())
+check(t.GetOutput().GetNumberOfCells() > 40000 and abs(v3.sum() / (4 * math.pi / 3) - 1) < 0.05,
+      "TetGen: nested balls of radii 30 and 1, a hole between them, a bound of 1e-4: the inner ball meshed "
+      "(%d cells, volume %.3f)" % (t.GetOutput().GetNumberOfCells(), v3.sum()))
+for label, holes in (("a hole in the inner ball", [(0, 0, 0)]), ("no hole", [])):
+    t = tetgen(nested, 1e-4, holes=holes)
+    start = time.perf_counter()
+    check(fails(t) and time.perf_counter() - start < 5.0,
+          "TetGen: the same balls with %s (the shell between, 1.1e9 cells) are refused at once" % label)
+t = tetgen(balls(1.0), 0.0, regions=[(0, 0, 0, 3.0, 1e-12)])
+check(fails(t), "TetGen: a region's own bound of 1e-12, without a global one, is refused")
+t = tetgen(balls(1.0), 0.0, regions=[(0, 0, 0, 3.0, 1e-2)])
+t.Update()
+check(t.GetOutput().GetNumberOfCells() > 400, "TetGen: a region's own bound of 1e-2 is meshed (%d cells)"
+      % t.GetOutput().GetNumberOfCells())
+# Half the triangles of a ball reversed: oriented by the walk over its edges.
+half = vtk.vtkPolyData()
+half.DeepCopy(balls(1.0))
+cells = vtk.vtkCellArray()
+for c in range(half.GetNumberOfCells()):
+    half.GetCellPoints(c, ids)
+    tri3 = [ids.GetId(k) for k in range(3)]
+    cells.InsertNextCell(3, tri3[::-1] if c % 2 else tri3)
+half.SetPolys(cells)
+start = time.perf_counter()
+check(fails(tetgen(half, 1e-12)) and time.perf_counter() - start < 5.0,
+      "TetGen: a ball with every other triangle reversed and a bound of 1e-12 is refused at once")
+t = tetgen(half, 1e-2)
+t.Update()
+check(t.GetOutput().GetNumberOfCells() > 400, "TetGen: ... and meshed with a bound of 1e-2 (%d cells)"
+      % t.GetOutput().GetNumberOfCells())
+for label, kw in (("a hole", {"holes": [(math.nan, 0, 0)]}), ("a region", {"regions": [(0, math.inf, 0, 1, 0.1)]}),
+                  ("a region's attribute", {"regions": [(0, 0, 0, math.nan, 0.1)]})):
+    check(fails(tetgen(balls(1.0), 0.0, **kw)), "TetGen: %s not finite is an error" % label)
 
 # CGAL: random points.
 rng = np.random.default_rng(3)
