@@ -23,6 +23,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <queue>
+#include <tuple>
 
 vtkStandardNewMacro(vtkObjectSpacePartitioner);
 
@@ -180,19 +182,26 @@ struct Partition
     return (cut > x0 && cut < x1) ? cut : 0.5 * (x0 + x1);
   }
 
-  // The slabs' R - 1 cuts along axis over bounds (the cells' boxes' union):
-  // slab r takes one board's share of the cost left, BalancedCut(rest, box,
-  // axis, 1, R - r - 1) with box from the cut before and rest the cells
-  // ending above it, but from the cells sorted once (O(n log n + R log n),
-  // where R balanced cuts over the cells left were O(n R)).  Both sides'
-  // sums over rest are differences of sums over all cells: with lo the
-  // cut before, the cells of rest starting below x are those starting
-  // below x less those ending at or below lo (r > 0; at r = 0 rest is
-  // every cell), and those ending above x are all that do.  In the
-  // fractional cost a cell of rest spreads its cost evenly over its extent
-  // (the other axes span the bounds, so its share there is 1), and the
-  // cost below x is the cost of all the cells' parts below x less that
-  // below lo.  Summation order aside, the same cuts.
+  // The slabs' R - 1 cuts along axis over bounds (the cells' boxes' union),
+  // from the cells sorted once by start and by end.  A slab (lo, x) holds
+  // the cells starting below x less those ending at or below lo (the first
+  // slab, every cell starting below x).
+  //   Fractional (area) cost: a cell spreads its cost evenly over its
+  // extent (the other axes span the bounds, so its share there is 1), the
+  // slabs' costs add up to the total, and slab r takes one board's share of
+  // the cost left: BalancedCut(rest, box, axis, 1, R - r - 1) over the
+  // cells left, from prefix sums (O(n log n + R log n), where R balanced
+  // cuts over the cells left were O(n R)); summation order aside, the same
+  // cuts.
+  //   Whole cells (a cell counts in every slab it overlaps): that greedy
+  // share let the cells straddling each cut pile up, thin slab after thin
+  // slab, and left the last slab most of the mesh (Blunt Fin at 100 slabs:
+  // the largest slab 32x the mean).  The cuts instead minimize the largest
+  // slab's count: the smallest T for which slabs of at most T cells, each
+  // as wide as T allows, cover the axis in R (a count rises with the
+  // slab's end and falls with its start, so each greedy cut lies no further
+  // left for a larger T, and the slabs needed fall with T: a binary search
+  // over T); slabs to spare split the fullest slab at its middle start.
   std::vector<double> SlabCuts(const double bounds[6], int axis, int R) const
   {
     const std::vector<double>& boxes = *this->CellBoxes;
@@ -265,7 +274,10 @@ struct Partition
     // (startMoment is over the starts' order, endMoment over the ends',
     // but both sum density * (start - x0): the difference is over the
     // cells started and not ended.)
-    const double total = startCost[n];
+    if (!this->Fractional)
+    {
+      return this->FewestCellCuts(byStart, endingAtOrBelow, x0, x1, R);
+    }
     const double fractionalTotal = (endCost[n] - endFlat[n]) + startFlat[n];
     std::vector<double> cuts;
     double lo = x0;
@@ -278,7 +290,7 @@ struct Partition
       {
         cut = lo + (x1 - lo) * 1 / (1 + right);
       }
-      else if (this->Fractional)
+      else
       {
         const double gone = r == 0 ? 0.0 : partBelow(lo, true);
         auto balance = [&](double x) {
@@ -293,32 +305,107 @@ struct Partition
         }
         cut = 0.5 * (a + b);
       }
-      else
-      {
-        const double gone = endCost[removed];
-        double a = lo, b = x1;
-        for (int it = 0; it < 60; ++it)
-        {
-          const double m = 0.5 * (a + b);
-          const double below = startCost[startingBelow(m)] - gone;
-          const double above = total - endCost[endingAtOrBelow(m)];
-          if (below / 1 < above / right)
-          {
-            a = m;
-          }
-          else
-          {
-            b = m;
-          }
-        }
-        cut = 0.5 * (a + b);
-      }
       if (removed != n && !(cut > lo && cut < x1))
       {
         cut = 0.5 * (lo + x1);
       }
       cuts.push_back(cut);
       lo = cut;
+    }
+    return cuts;
+  }
+
+  // SlabCuts for whole cells: byStart, the cells' extents by start;
+  // endingAtOrBelow(x), how many end at or below x.
+  template <typename Extent, typename Ending>
+  static std::vector<double> FewestCellCuts(
+    const std::vector<Extent>& byStart, const Ending& endingAtOrBelow, double x0, double x1, int R)
+  {
+    const size_t n = byStart.size();
+    // The greedy slabs of at most T cells: their cuts, or false if R do
+    // not cover the axis.
+    auto greedy = [&](size_t T, std::vector<double>* cuts) {
+      double lo = x0;
+      size_t removed = 0;  // the first slab holds every cell starting below its end
+      for (int r = 0; r < R; ++r)
+      {
+        if (n - removed <= T)
+        {
+          return true;  // the rest fits this slab, to x1
+        }
+        if (r == R - 1)
+        {
+          break;
+        }
+        // Cut at the (T + removed)-th start: fewer than T + removed + 1
+        // cells start below it.
+        const double cut = byStart[T + removed].Start;
+        if (!(cut > lo))
+        {
+          return false;  // the cells across lo alone are more than T
+        }
+        if (!(cut < x1))
+        {
+          return true;
+        }
+        if (cuts)
+        {
+          cuts->push_back(cut);
+        }
+        lo = cut;
+        removed = endingAtOrBelow(lo);
+      }
+      return false;
+    };
+    size_t lowT = 0, highT = n;  // greedy(highT) holds (one slab of all)
+    while (highT - lowT > 1)
+    {
+      const size_t mid = lowT + (highT - lowT) / 2;
+      (greedy(mid, nullptr) ? highT : lowT) = mid;
+    }
+    std::vector<double> cuts;
+    greedy(highT, &cuts);
+    // Slabs to spare: split the fullest (by count) at the middle start
+    // inside it, or at its middle without one.
+    auto count = [&](double a, double b) {
+      const size_t starting = std::lower_bound(byStart.begin(), byStart.end(), b,
+                                [](const Extent& e, double v) { return e.Start < v; }) - byStart.begin();
+      return starting - (a == x0 ? 0 : endingAtOrBelow(a));
+    };
+    std::priority_queue<std::tuple<size_t, double, double>> slabs;
+    {
+      double a = x0;
+      for (const double c : cuts)
+      {
+        slabs.emplace(count(a, c), a, c);
+        a = c;
+      }
+      slabs.emplace(count(a, x1), a, x1);
+    }
+    std::vector<std::tuple<size_t, double, double>> unsplittable;
+    while (static_cast<int>(cuts.size()) < R - 1 && !slabs.empty())
+    {
+      const auto [c, a, b] = slabs.top();
+      slabs.pop();
+      const size_t i0 = std::upper_bound(byStart.begin(), byStart.end(), a,
+                          [](double v, const Extent& e) { return v < e.Start; }) - byStart.begin();
+      const size_t i1 = std::lower_bound(byStart.begin(), byStart.end(), b,
+                          [](const Extent& e, double v) { return e.Start < v; }) - byStart.begin();
+      double m = i1 > i0 ? byStart[(i0 + i1) / 2].Start : 0.5 * (a + b);
+      if (!(m > a && m < b))
+      {
+        unsplittable.emplace_back(c, a, b);  // (no double between a and b)
+        continue;
+      }
+      cuts.push_back(m);
+      slabs.emplace(count(a, m), a, m);
+      slabs.emplace(count(m, b), m, b);
+    }
+    std::sort(cuts.begin(), cuts.end());
+    // (Only if no slab could be split: the axis has fewer than R doubles.)
+    while (static_cast<int>(cuts.size()) < R - 1)
+    {
+      cuts.push_back(cuts.empty() ? 0.5 * (x0 + x1) : cuts.back());
     }
     return cuts;
   }

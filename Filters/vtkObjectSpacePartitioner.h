@@ -12,7 +12,10 @@
  * where the cost per board of the two sides is equal, each side counting
  * the cells that straddle the cut (R need not be a power of two: a region
  * for r boards splits into floor(r/2) and ceil(r/2) boards), or axis slabs
- * along the longest side of the bounds, each cut by the same balance.  The cost
+ * along the longest side of the bounds (with COST_AREA each slab one
+ * board's share of the cost left, by the same balance; with COST_CELLS the
+ * cuts that make the largest slab's count of cells, a cell counting in
+ * every slab it overlaps, the least any R slabs can).  The cost
  * of a cell is 1 (COST_CELLS) or its mean projected area (COST_AREA: a
  * quarter of its surface area, by Cauchy's formula, the expected number of
  * pixels it covers over all view directions); with COST_AREA a replicated

@@ -85,11 +85,15 @@ for far in (1e308, float("inf")):
         check(placed >= 2, "unused points at +-%g, R=%d: both cells placed (%d)" % (far, R, placed))
 
 
-# The slabs' cuts against the definition, in numpy: slab r takes one board's
-# share of the cost left (the cells ending above the cut before), the cut
-# where the cost below it, alone, meets the cost above it over the R - r - 1
-# boards left, found by the same bisection; counted as whole cells (the cells
-# model) or as each cell's cost spread over its extent (the area model).
+# The slabs' cuts against their definitions, in numpy.  By area: slab r takes
+# one board's share of the cost left (each cell's cost spread over its
+# extent, the cells ending above the cut before), the cut where the cost
+# below it, alone, meets the cost above it over the R - r - 1 boards left,
+# found by the same bisection.  By cells: the largest slab's count (a cell
+# counts in every slab it overlaps) is the least any R slabs reach: by a
+# dynamic program over cuts at the cells' starts (moving a cut right to the
+# next start never adds to either slab) on small meshes, and on large ones
+# by the greedy slabs of one cell fewer, which cannot cover the axis.
 def slab_cuts(lo_ax, hi_ax, cost, x0, x1, R, fractional):
     cuts, left_from = [], x0
     rest = np.ones(len(cost), dtype=bool)
@@ -103,15 +107,11 @@ def slab_cuts(lo_ax, hi_ax, cost, x0, x1, R, fractional):
             width = e - s
             frm = np.maximum(s, left_from)
             w = np.where(width > 0, c * (e - frm) / np.where(width > 0, width, 1), c)
-            for _ in range(50 if fractional else 60):
+            for _ in range(50):
                 m = 0.5 * (a + b)
-                if fractional:
-                    span = e - frm
-                    f = np.where(span > 0, np.clip((m - frm) / np.where(span > 0, span, 1), 0, 1), frm < m)
-                    go_up = (f * w).sum() - ((1 - f) * w).sum() / right < 0
-                else:
-                    go_up = c[s < m].sum() < c[e > m].sum() / right
-                if go_up:
+                span = e - frm
+                f = np.where(span > 0, np.clip((m - frm) / np.where(span > 0, span, 1), 0, 1), frm < m)
+                if (f * w).sum() - ((1 - f) * w).sum() / right < 0:
                     a = m
                 else:
                     b = m
@@ -132,7 +132,45 @@ def quarter_area(P, C):
     return 0.25 * area
 
 
-def check_slab_cuts(label, grid, lo_c, hi_c, costs, Rs):
+def slab_counts(lo_ax, hi_ax, bounds):
+    """Cells in each slab between consecutive bounds (the first, every cell
+    starting below its end)."""
+    return np.array([int(((lo_ax < b) & ((hi_ax > a) | (k == 0))).sum())
+                     for k, (a, b) in enumerate(zip(bounds[:-1], bounds[1:]))])
+
+
+def fewest_by_program(lo_ax, hi_ax, x0, x1, R):
+    """The least largest slab count of R slabs, cuts at the starts."""
+    cand = np.concatenate([[x0], np.unique(lo_ax[(lo_ax > x0) & (lo_ax < x1)]), [x1]])
+    m = len(cand)
+    cost = np.full((m, m), np.inf)
+    for i in range(m):
+        for j in range(i + 1, m):
+            cost[i, j] = int(((lo_ax < cand[j]) & ((hi_ax > cand[i]) | (i == 0))).sum())
+    best = cost[0].copy()  # one slab from x0 to each candidate
+    for _ in range(R - 1):
+        best = np.array([min([max(best[i], cost[i, j]) for i in range(j)], default=np.inf) for j in range(m)])
+    return best[m - 1]
+
+
+def greedy_covers(lo_ax, hi_ax, x0, x1, R, T):
+    """Whether R slabs of at most T cells, each as wide as T allows, cover the axis."""
+    starts, lo, removed, n = np.sort(lo_ax), x0, 0, len(lo_ax)
+    for r in range(R):
+        if n - removed <= T:
+            return True
+        if r == R - 1:
+            return False
+        cut = starts[T + removed]
+        if cut <= lo:
+            return False
+        if cut >= x1:
+            return True
+        lo, removed = cut, int((hi_ax <= cut).sum())
+    return False
+
+
+def check_slab_cuts(label, grid, lo_c, hi_c, costs, Rs, program=False):
     gb = np.array([lo_c.min(axis=0), hi_c.max(axis=0)]).T.ravel()
     axis = int(np.argmax(gb[1::2] - gb[0::2]))
     for model, cost in enumerate(costs):
@@ -145,16 +183,25 @@ def check_slab_cuts(label, grid, lo_c, hi_c, costs, Rs):
             p.Update()
             got = np.array([ns.vtk_to_numpy(p.GetOutput().GetBlock(r).GetFieldData().GetArray("RegionBox"))[2 * axis + 1]
                             for r in range(R - 1)])
-            want = slab_cuts(lo_c[:, axis], hi_c[:, axis], cost, gb[2 * axis], gb[2 * axis + 1], R, model == 1)
-            d = float(np.abs(got - want).max()) / (gb[2 * axis + 1] - gb[2 * axis])
-            # The cells model sums whole costs: the same cuts; the area model's
-            # sums differ in their rounding only.
-            check(d <= (0.0 if model == 0 else 1e-11),
-                  "%s, slabs, %s cost, R=%d: the cuts of the definition (%.1e of the extent)"
-                  % (label, ("cells", "area")[model], R, d))
+            x0, x1 = gb[2 * axis], gb[2 * axis + 1]
+            if model == 1:
+                want = slab_cuts(lo_c[:, axis], hi_c[:, axis], cost, x0, x1, R, True)
+                d = float(np.abs(got - want).max()) / (x1 - x0)
+                # (The sums differ in their rounding only.)
+                check(d <= 1e-11, "%s, slabs, area cost, R=%d: the cuts of the definition (%.1e of the extent)"
+                      % (label, R, d))
+                continue
+            counts = slab_counts(lo_c[:, axis], hi_c[:, axis], np.concatenate([[x0], got, [x1]]))
+            T = int(counts.max())
+            least = (fewest_by_program(lo_c[:, axis], hi_c[:, axis], x0, x1, R) if program
+                     else T if not greedy_covers(lo_c[:, axis], hi_c[:, axis], x0, x1, R, T - 1) else None)
+            check(bool((np.diff(got) > 0).all()) and least == T,
+                  "%s, slabs, cells cost, R=%d: the largest slab holds %d cells, the least R slabs can (%s; "
+                  "max/mean %.3f)" % (label, R, T, "a dynamic program" if program else
+                                      "%d cannot cover the axis" % (T - 1), T / counts.mean()))
 
 
-check_slab_cuts("Blunt Fin", tets, lo, hi, (np.ones(n), quarter_area(P, C)), (2, 7, 36))
+check_slab_cuts("Blunt Fin", tets, lo, hi, (np.ones(n), quarter_area(P, C)), (2, 7, 36, 100))
 # Flat cells (no width along the cut axis) weigh wholly on the side of their
 # start; cells of no area cost nothing in the area model.
 rng = np.random.default_rng(7)
@@ -162,9 +209,6 @@ pts = rng.random((400, 3)) * [10, 1, 1]
 cells = rng.integers(0, 400, (300, 4))
 flat = cells[:60]
 pts_flat = pts.copy()
-grid = vtk.vtkUnstructuredGrid()
-points = vtk.vtkPoints()
-points.SetDataTypeToDouble()
 # Sixty tetrahedra flattened onto planes x = 0, 1, ..., 9 (their points
 # copied there), the rest as drawn.
 allpts = [tuple(q) for q in pts]
@@ -175,11 +219,27 @@ for k, c in enumerate(flat):
         allpts.append(tuple(q))
         flat[k, j] = len(allpts) - 1
 cells[:60] = flat
-for q in allpts:
-    points.InsertNextPoint(*q)
-grid.SetPoints(points)
-for c in cells:
-    grid.InsertNextCell(vtk.VTK_TETRA, 4, [int(i) for i in c])
+
+
+def grid_of(points, cells):
+    grid = vtk.vtkUnstructuredGrid()
+    pts = vtk.vtkPoints()
+    pts.SetDataTypeToDouble()
+    for q in points:
+        pts.InsertNextPoint(*q)
+    grid.SetPoints(pts)
+    for c in cells:
+        grid.InsertNextCell(vtk.VTK_TETRA, 4, [int(i) for i in c])
+    return grid
+
+
+grid = grid_of(allpts, cells)
 Pq = np.array(allpts)
 check_slab_cuts("random tetrahedra, sixty flat", grid, Pq[cells].min(axis=1), Pq[cells].max(axis=1),
                 (np.ones(len(cells)), quarter_area(Pq, cells)), (2, 5, 13))
+# Forty small tetrahedra of random sizes along x, for the dynamic program.
+centres = rng.random((40, 1, 3)) * [10, 1, 1]
+corners = (centres + rng.normal(size=(40, 4, 3)) * rng.random((40, 1, 1)) * [1.5, 0.3, 0.3]).reshape(-1, 3)
+small = np.arange(160).reshape(40, 4)
+check_slab_cuts("forty random tetrahedra", grid_of(corners, small), corners[small].min(axis=1),
+                corners[small].max(axis=1), (np.ones(40),), (2, 3, 5, 8), program=True)
