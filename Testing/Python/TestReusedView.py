@@ -15,7 +15,8 @@ import vtk
 from vtkmodules.util import numpy_support as ns
 
 import tetflow
-from tetflow_testing import check, dataset, diagonal, property_for, tetrahedralize, view_camera, window
+from tetflow_testing import (check, dataset, diagonal, image_filter, property_for, tetrahedralize, view_camera,
+                             window)
 
 tets = tetrahedralize(*dataset("spx"))
 lo, hi = tets.GetPointData().GetScalars().GetRange()
@@ -27,13 +28,7 @@ def make_property():
 
 
 def make_filter(data, prop, cam, reuse=True, sort=0, boards=1):
-    f = tetflow.vtkCompositionNetworkImageFilter()
-    f.SetInputData(data)
-    f.SetVolumeProperty(prop)
-    f.SetCamera(cam)
-    f.SetSize(W, H)
-    f.SetSortMethod(sort)
-    f.SetNumberOfRenderers(boards)
+    f = image_filter(data, prop, cam, W, H, sort=sort, boards=boards)
     f.SetReuseUnchangedView(reuse)
     return f
 

@@ -177,9 +177,9 @@ def ray_caster_camera(camera, width, height):
     return c
 
 
-def tetflow_image(tets, prop, camera, width, height, sort=0, reset_clipping=True, boards=1, partition=0,
-                  topology=0):
-    """TetFlow's image filter: premultiplied RGBA (H x W x 4) and the filter."""
+def image_filter(tets, prop, camera, width, height, sort=0, reset_clipping=True, boards=1, partition=0,
+                 topology=0):
+    """TetFlow's image filter, set up (not updated)."""
     f = tetflow.vtkCompositionNetworkImageFilter()
     f.SetResetClippingRange(reset_clipping)
     f.SetNumberOfRenderers(boards)
@@ -190,6 +190,13 @@ def tetflow_image(tets, prop, camera, width, height, sort=0, reset_clipping=True
     f.SetVolumeProperty(prop)
     f.SetSize(width, height)
     f.SetSortMethod(sort)
+    return f
+
+
+def tetflow_image(tets, prop, camera, width, height, sort=0, reset_clipping=True, boards=1, partition=0,
+                  topology=0):
+    """TetFlow's image filter: premultiplied RGBA (H x W x 4) and the filter."""
+    f = image_filter(tets, prop, camera, width, height, sort, reset_clipping, boards, partition, topology)
     f.Update()
     rgba = ns.vtk_to_numpy(f.GetOutput().GetPointData().GetScalars()).reshape(height, width, 4).copy()
     return rgba, f
