@@ -190,9 +190,9 @@ struct Partition
   // extent (the other axes span the bounds, so its share there is 1), the
   // slabs' costs add up to the total, and slab r takes one board's share of
   // the cost left: BalancedCut(rest, box, axis, 1, R - r - 1) over the
-  // cells left, from prefix sums (O(n log n + R log n), where R balanced
-  // cuts over the cells left were O(n R)); summation order aside, the same
-  // cuts.
+  // cells left, from the cost below x of all the cells less that below the
+  // cut before, made once (O(n log n + R log n), where R balanced cuts over
+  // the cells left were O(n R)); rounding aside, the same cuts.
   //   Whole cells (a cell counts in every slab it overlaps): that greedy
   // share let the cells straddling each cut pile up, thin slab after thin
   // slab, and left the last slab most of the mesh (Blunt Fin at 100 slabs:
@@ -208,77 +208,85 @@ struct Partition
     const std::vector<double>& costs = *this->Costs;
     const size_t n = costs.size();
     const double x0 = bounds[2 * axis], x1 = bounds[2 * axis + 1];
-    // Per cell (start, end, cost), by start and by end, with prefix sums:
-    // of cost; for the fractional model also of density = cost / width and
-    // of density * (start - x0), over the cells of positive width; cells of
-    // no width along the axis weigh their whole cost on the side their
-    // start is on.
-    struct Extent
-    {
-      double Start, End, Cost;
-    };
-    std::vector<Extent> byStart(n);
+    std::vector<double> starts(n), ends(n);
     for (size_t c = 0; c < n; ++c)
     {
-      byStart[c] = { boxes[6 * c + 2 * axis], boxes[6 * c + 2 * axis + 1], costs[c] };
+      starts[c] = boxes[6 * c + 2 * axis];
+      ends[c] = boxes[6 * c + 2 * axis + 1];
     }
-    std::vector<Extent> byEnd = byStart;
-    std::sort(byStart.begin(), byStart.end(), [](const Extent& a, const Extent& b) { return a.Start < b.Start; });
-    std::sort(byEnd.begin(), byEnd.end(), [](const Extent& a, const Extent& b) { return a.End < b.End; });
-    auto sums = [&](const std::vector<Extent>& cells, std::vector<double>& cost, std::vector<double>& density,
-                  std::vector<double>& moment, std::vector<double>& flat) {
-      cost.assign(n + 1, 0.0);
-      density.assign(n + 1, 0.0);
-      moment.assign(n + 1, 0.0);
-      flat.assign(n + 1, 0.0);
-      for (size_t k = 0; k < n; ++k)
-      {
-        const Extent& e = cells[k];
-        const double width = e.End - e.Start;
-        const double d = width > 0.0 ? e.Cost / width : 0.0;
-        cost[k + 1] = cost[k] + e.Cost;
-        density[k + 1] = density[k] + d;
-        moment[k + 1] = moment[k] + d * (e.Start - x0);
-        flat[k + 1] = flat[k] + (width > 0.0 ? 0.0 : e.Cost);
-      }
-    };
-    std::vector<double> startCost, startDensity, startMoment, startFlat, endCost, endDensity, endMoment, endFlat;
-    sums(byStart, startCost, startDensity, startMoment, startFlat);
-    sums(byEnd, endCost, endDensity, endMoment, endFlat);
-    // Cells starting below x; ending at or below x (and below x).
-    auto startingBelow = [&](double x) {
-      return static_cast<size_t>(std::lower_bound(byStart.begin(), byStart.end(), x,
-                                   [](const Extent& e, double v) { return e.Start < v; }) - byStart.begin());
-    };
+    std::sort(ends.begin(), ends.end());
     auto endingAtOrBelow = [&](double x) {
-      return static_cast<size_t>(std::upper_bound(byEnd.begin(), byEnd.end(), x,
-                                   [](double v, const Extent& e) { return v < e.End; }) - byEnd.begin());
+      return static_cast<size_t>(std::upper_bound(ends.begin(), ends.end(), x) - ends.begin());
     };
-    auto endingBelow = [&](double x) {
-      return static_cast<size_t>(std::lower_bound(byEnd.begin(), byEnd.end(), x,
-                                   [](const Extent& e, double v) { return e.End < v; }) - byEnd.begin());
-    };
-    // Fractional: the cost of every cell's part below x (a cell of no width
-    // wholly, if it starts below x; if orEqual, at or below x).
-    auto partBelow = [&](double x, bool orEqual) {
-      const size_t s = orEqual ? std::upper_bound(byStart.begin(), byStart.end(), x,
-                                   [](double v, const Extent& e) { return v < e.Start; }) - byStart.begin()
-                               : startingBelow(x);
-      const size_t e = endingBelow(x);
-      // The cells ended below x count whole; those started and not ended,
-      // density * (x - start).  (Relative to x0, where the sums are.)
-      const double u = x - x0;
-      const double straddling = u * (startDensity[s] - endDensity[e]) - (startMoment[s] - endMoment[e]);
-      return (endCost[e] - endFlat[e]) + std::max(0.0, straddling) + startFlat[s];
-    };
-    // (startMoment is over the starts' order, endMoment over the ends',
-    // but both sum density * (start - x0): the difference is over the
-    // cells started and not ended.)
     if (!this->Fractional)
     {
-      return this->FewestCellCuts(byStart, endingAtOrBelow, x0, x1, R);
+      std::sort(starts.begin(), starts.end());
+      return FewestCellCuts(starts, endingAtOrBelow, x0, x1, R);
     }
-    const double fractionalTotal = (endCost[n] - endFlat[n]) + startFlat[n];
+    // The cost below x of the cells of some width, a piecewise linear
+    // function of x: its value at each breakpoint (a start or an end) and
+    // its slope after it, the densities cost / width of the cells across.
+    // The slope is summed with compensation (Neumaier's), since a thin
+    // cell's huge density comes and goes (the difference of prefix sums of
+    // densities lost all its digits there); the values add positive terms.
+    // Cells of no width weigh their whole cost at their start.
+    std::vector<std::pair<double, double>> events;  // (x, density change)
+    std::vector<std::pair<double, double>> flat;    // (start, cost)
+    events.reserve(2 * n);
+    for (size_t c = 0; c < n; ++c)
+    {
+      const double from = boxes[6 * c + 2 * axis], to = boxes[6 * c + 2 * axis + 1];
+      if (to > from)
+      {
+        const double density = costs[c] / (to - from);
+        events.emplace_back(from, density);
+        events.emplace_back(to, -density);
+      }
+      else
+      {
+        flat.emplace_back(from, costs[c]);
+      }
+    }
+    std::sort(events.begin(), events.end());
+    std::sort(flat.begin(), flat.end());
+    std::vector<double> at, value, slope, flatSum(flat.size() + 1, 0.0);
+    {
+      double sum = 0.0, compensation = 0.0, below = 0.0;
+      for (size_t e = 0; e < events.size();)
+      {
+        const double x = events[e].first;
+        if (!at.empty())
+        {
+          below += slope.back() * (x - at.back());
+        }
+        for (; e < events.size() && events[e].first == x; ++e)
+        {
+          const double d = events[e].second, t = sum + d;
+          compensation += std::fabs(sum) >= std::fabs(d) ? (sum - t) + d : (d - t) + sum;
+          sum = t;
+        }
+        at.push_back(x);
+        value.push_back(below);
+        slope.push_back(std::max(0.0, sum + compensation));
+      }
+    }
+    for (size_t k = 0; k < flat.size(); ++k)
+    {
+      flatSum[k + 1] = flatSum[k] + flat[k].second;
+    }
+    // Every cell's cost below x (a cell of no width wholly if it starts
+    // below x; if orEqual, at or below x).
+    auto partBelow = [&](double x, bool orEqual) {
+      const size_t k = std::upper_bound(at.begin(), at.end(), x) - at.begin();
+      const double spread = k == 0 ? 0.0 : value[k - 1] + slope[k - 1] * (x - at[k - 1]);
+      const size_t f = orEqual
+        ? std::upper_bound(flat.begin(), flat.end(), x, [](double v, const std::pair<double, double>& p) {
+            return v < p.first; }) - flat.begin()
+        : std::lower_bound(flat.begin(), flat.end(), x, [](const std::pair<double, double>& p, double v) {
+            return p.first < v; }) - flat.begin();
+      return spread + flatSum[f];
+    };
+    const double fractionalTotal = (value.empty() ? 0.0 : value.back()) + flatSum.back();
     std::vector<double> cuts;
     double lo = x0;
     for (int r = 0; r < R - 1; ++r)
@@ -315,13 +323,13 @@ struct Partition
     return cuts;
   }
 
-  // SlabCuts for whole cells: byStart, the cells' extents by start;
+  // SlabCuts for whole cells: starts, the cells' starts in order;
   // endingAtOrBelow(x), how many end at or below x.
-  template <typename Extent, typename Ending>
+  template <typename Ending>
   static std::vector<double> FewestCellCuts(
-    const std::vector<Extent>& byStart, const Ending& endingAtOrBelow, double x0, double x1, int R)
+    const std::vector<double>& starts, const Ending& endingAtOrBelow, double x0, double x1, int R)
   {
-    const size_t n = byStart.size();
+    const size_t n = starts.size();
     // The greedy slabs of at most T cells: their cuts, or false if R do
     // not cover the axis.
     auto greedy = [&](size_t T, std::vector<double>* cuts) {
@@ -339,7 +347,7 @@ struct Partition
         }
         // Cut at the (T + removed)-th start: fewer than T + removed + 1
         // cells start below it.
-        const double cut = byStart[T + removed].Start;
+        const double cut = starts[T + removed];
         if (!(cut > lo))
         {
           return false;  // the cells across lo alone are more than T
@@ -368,8 +376,7 @@ struct Partition
     // Slabs to spare: split the fullest (by count) at the middle start
     // inside it, or at its middle without one.
     auto count = [&](double a, double b) {
-      const size_t starting = std::lower_bound(byStart.begin(), byStart.end(), b,
-                                [](const Extent& e, double v) { return e.Start < v; }) - byStart.begin();
+      const size_t starting = std::lower_bound(starts.begin(), starts.end(), b) - starts.begin();
       return starting - (a == x0 ? 0 : endingAtOrBelow(a));
     };
     std::priority_queue<std::tuple<size_t, double, double>> slabs;
@@ -387,11 +394,9 @@ struct Partition
     {
       const auto [c, a, b] = slabs.top();
       slabs.pop();
-      const size_t i0 = std::upper_bound(byStart.begin(), byStart.end(), a,
-                          [](double v, const Extent& e) { return v < e.Start; }) - byStart.begin();
-      const size_t i1 = std::lower_bound(byStart.begin(), byStart.end(), b,
-                          [](const Extent& e, double v) { return e.Start < v; }) - byStart.begin();
-      double m = i1 > i0 ? byStart[(i0 + i1) / 2].Start : 0.5 * (a + b);
+      const size_t i0 = std::upper_bound(starts.begin(), starts.end(), a) - starts.begin();
+      const size_t i1 = std::lower_bound(starts.begin(), starts.end(), b) - starts.begin();
+      double m = i1 > i0 ? starts[(i0 + i1) / 2] : 0.5 * (a + b);
       if (!(m > a && m < b))
       {
         unsplittable.emplace_back(c, a, b);  // (no double between a and b)

@@ -237,6 +237,23 @@ grid = grid_of(allpts, cells)
 Pq = np.array(allpts)
 check_slab_cuts("random tetrahedra, sixty flat", grid, Pq[cells].min(axis=1), Pq[cells].max(axis=1),
                 (np.ones(len(cells)), quarter_area(Pq, cells)), (2, 5, 13))
+# Thin cells: a few ulps wide along the axis, their density cost / width
+# huge (prefix sums of the densities lost every digit there), small in the
+# other axes (so that no cut lands on one, where rounding alone would put
+# its cost on either side), near the origin and 1e6 away.
+for offset in (0.0, 1e6):
+    base = rng.random((2000, 1, 3)) * [10, 1, 1] + [offset, 0, 0]
+    size = np.where(np.arange(2000)[:, None, None] < 200, [0, 1e-3, 1e-3], [0.05, 0.05, 0.05])
+    corners = (base + rng.random((2000, 4, 3)) * size).reshape(-1, 3)
+    for k in range(200):  # x one to three ulps apart
+        corners[4 * k:4 * k + 4, 0] = corners[4 * k, 0] + np.spacing(corners[4 * k, 0]) * np.array([0, 1, 2, 3])
+    tetras = np.arange(8000).reshape(2000, 4)
+    lo_t, hi_t = corners[tetras].min(axis=1), corners[tetras].max(axis=1)
+    widths = (hi_t - lo_t)[:200, 0]
+    check(bool((widths > 0).all() and (widths < 1e-9 * 10).all()), "200 thin cells, %.1e to %.1e wide at %g"
+          % (widths.min(), widths.max(), offset))
+    check_slab_cuts("2000 random tetrahedra, 200 thin, at %g" % offset, grid_of(corners, tetras), lo_t, hi_t,
+                    (np.ones(2000), quarter_area(corners, tetras)), (2, 7, 36))
 # Forty small tetrahedra of random sizes along x, for the dynamic program.
 centres = rng.random((40, 1, 3)) * [10, 1, 1]
 corners = (centres + rng.normal(size=(40, 4, 3)) * rng.random((40, 1, 1)) * [1.5, 0.3, 0.3]).reshape(-1, 3)
