@@ -214,11 +214,19 @@ double MeshedCellsAtLeast(vtkPolyData* surface, double maximumVolume, const std:
     }
     return best;
   };
-  std::vector<double> regionVolume = volume, limit(ns, maximumVolume > 0.0 ? maximumVolume : HUGE_VAL);
+  std::vector<double> regionVolume = volume;
   for (int s = 0; s < ns; ++s)
   {
-    double x[3];
-    surface->GetPoint(tri[shells[s][0]][0], x);
+    // A point of the shell that no other shell passes through: the centre
+    // of its first triangle (a vertex may be another shell's too, where
+    // the winding number is a corner's solid angle; a triangle's inside
+    // on another shell would be a crossing, refused before).
+    double p[3][3], x[3];
+    corners(shells[s][0], p);
+    for (int d = 0; d < 3; ++d)
+    {
+      x[d] = (p[0][d] + p[1][d] + p[2][d]) / 3.0;
+    }
     const int parent = around(x, s);
     if (parent >= 0)
     {
@@ -234,12 +242,25 @@ double MeshedCellsAtLeast(vtkPolyData* surface, double maximumVolume, const std:
       hole[s] = 1;
     }
   }
+  // A region's bound: its first seed's, in the list's order (TetGen 1.5
+  // floods the region from the first seed in it and no later one changes
+  // it: TestMeshing checks both orders of two seeds); none if that seed
+  // has none.
+  std::vector<double> seeded(ns, 0.0);  // 0: no seed yet
   for (size_t r = 0; r + 5 <= regions.size(); r += 5)
   {
     const int s = around(&regions[r], -1);
-    if (s >= 0 && regions[r + 4] > 0.0)
+    if (s >= 0 && seeded[s] == 0.0)
     {
-      limit[s] = std::min(limit[s], regions[r + 4]);
+      seeded[s] = regions[r + 4] > 0.0 ? regions[r + 4] : HUGE_VAL;
+    }
+  }
+  std::vector<double> limit(ns, maximumVolume > 0.0 ? maximumVolume : HUGE_VAL);
+  for (int s = 0; s < ns; ++s)
+  {
+    if (seeded[s] > 0.0)
+    {
+      limit[s] = std::min(limit[s], seeded[s]);
     }
   }
   double cells = 0.0;

@@ -176,6 +176,30 @@ def tetgen(surface, bound, holes=(), regions=()):
     return t
 
 
+def shell_volume(radius):
+    ball = balls(radius)
+    SP = ns.vtk_to_numpy(ball.GetPoints().GetData()).astype(float)
+    ST = ns.vtk_to_numpy(ball.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    return abs(np.einsum("ni,ni->n", SP[ST[:, 0]], np.cross(SP[ST[:, 1]], SP[ST[:, 2]])).sum() / 6.0)
+
+
+def refusal(algorithm):
+    """The volume TetGen's bound check says the regions meshed enclose, or
+    None if the algorithm did not refuse its bound."""
+    said = []
+
+    @vtk.calldata_type(vtk.VTK_STRING)
+    def on_error(obj, event, message):
+        said.append(message)
+
+    algorithm.AddObserver(vtk.vtkCommand.ErrorEvent, on_error)
+    algorithm.Update()
+    for message in said:
+        if "the regions meshed enclose " in message:
+            return float(message.split("the regions meshed enclose ")[1].split(")")[0])
+    return None
+
+
 nested = balls(30.0, 1.0)
 # A hole between the shells leaves the inner ball alone: 4.2 / 1e-4 cells.
 t = tetgen(nested, 1e-4, holes=[(15, 0, 0)])
@@ -184,17 +208,58 @@ v3, _, _ = volumes(t.GetOutput())
 check(t.GetOutput().GetNumberOfCells() > 40000 and abs(v3.sum() / (4 * math.pi / 3) - 1) < 0.05,
       "TetGen: nested balls of radii 30 and 1, a hole between them, a bound of 1e-4: the inner ball meshed "
       "(%d cells, volume %.3f)" % (t.GetOutput().GetNumberOfCells(), v3.sum()))
-for label, holes in (("a hole in the inner ball", [(0, 0, 0)]), ("no hole", [])):
+outer_volume, inner_volume = shell_volume(30.0), shell_volume(1.0)
+for label, holes, meshed in (("a hole in the inner ball", [(0, 0, 0)], outer_volume - inner_volume),
+                             ("no hole", [], outer_volume)):
     t = tetgen(nested, 1e-4, holes=holes)
     start = time.perf_counter()
-    check(fails(t) and time.perf_counter() - start < 5.0,
-          "TetGen: the same balls with %s (the shell between, 1.1e9 cells) are refused at once" % label)
+    said = refusal(t)
+    # (The message gives six digits.)
+    check(said is not None and abs(said / meshed - 1) < 1e-5 and time.perf_counter() - start < 5.0,
+          "TetGen: the same balls with %s are refused at once, the regions meshed enclosing %s (%.6g)"
+          % (label, said, meshed))
+# A cube inside the unit cube, sharing one of its corners: the inner shell
+# is not counted twice (its corner's winding number in the outer is 1/8).
+cube_pts = [(x, y, z) for x in (0, 1) for y in (0, 1) for z in (0, 1)]
+cube_pts += [(x, y, z) for x in (0.02, 0.98) for y in (0.02, 0.98) for z in (0.02, 0.98)][1:]
+quads = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]
+cubes = vtk.vtkPolyData()
+points = vtk.vtkPoints()
+points.SetDataTypeToDouble()
+for q in cube_pts:
+    points.InsertNextPoint(*q)
+cubes.SetPoints(points)
+faces = vtk.vtkCellArray()
+for shift in (lambda k: 7 + k if k else 0, lambda k: k):  # the inner cube's triangles first
+    for q in quads:
+        a, b, c, d = [shift(k) for k in q]
+        faces.InsertNextCell(3, (a, b, c))
+        faces.InsertNextCell(3, (a, c, d))
+cubes.SetPolys(faces)
+said = refusal(tetgen(cubes, 1e-12))
+check(said is not None and abs(said - 1.0) < 1e-5,
+      "TetGen: a cube in the unit cube sharing its corner, a bound of 1e-12: refused, the regions meshed "
+      "enclosing %s (1)" % said)
+t = tetgen(cubes, 1e-3)
+t.Update()
+v4, _, _ = volumes(t.GetOutput())
+check(abs(v4.sum() - 1.0) < 1e-9, "TetGen: ... meshed with a bound of 1e-3 (volume %.6f)" % v4.sum())
 t = tetgen(balls(1.0), 0.0, regions=[(0, 0, 0, 3.0, 1e-12)])
 check(fails(t), "TetGen: a region's own bound of 1e-12, without a global one, is refused")
 t = tetgen(balls(1.0), 0.0, regions=[(0, 0, 0, 3.0, 1e-2)])
 t.Update()
 check(t.GetOutput().GetNumberOfCells() > 400, "TetGen: a region's own bound of 1e-2 is meshed (%d cells)"
       % t.GetOutput().GetNumberOfCells())
+# Two seeds in one region: the first one's bound holds (TetGen floods the
+# region from it; the second changes nothing).
+t = tetgen(balls(1.0), 0.0, regions=[(0, 0, 0, 1.0, 1e-2), (0.5, 0, 0, 2.0, 1e-12)])
+t.Update()
+attributes = ns.vtk_to_numpy(t.GetOutput().GetCellData().GetArray("RegionAttribute"))
+check(t.GetOutput().GetNumberOfCells() > 400 and set(attributes) == {1.0},
+      "TetGen: two seeds in one region, bounds 1e-2 then 1e-12: meshed by the first (%d cells, attributes %s)"
+      % (t.GetOutput().GetNumberOfCells(), sorted(set(attributes))))
+check(fails(tetgen(balls(1.0), 0.0, regions=[(0.5, 0, 0, 2.0, 1e-12), (0, 0, 0, 1.0, 1e-2)])),
+      "TetGen: ... and, the other way round, refused")
 # Half the triangles of a ball reversed: oriented by the walk over its edges.
 half = vtk.vtkPolyData()
 half.DeepCopy(balls(1.0))
