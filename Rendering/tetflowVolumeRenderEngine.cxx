@@ -391,10 +391,10 @@ bool VolumeRenderEngine::RenderFrame(vtkVolumeProperty* property, vtkCamera* cam
   FrameStatistics total;
   total.Tetrahedra = mesh.NumberOfTets;
   total.SortName = this->BoardStats[0].SortName;
-  total.ReusedView = true;  // by every board
+  total.ReusedView = true;  // by every board with tetrahedra
   for (const FrameStatistics& b : this->BoardStats)
   {
-    total.ReusedView = total.ReusedView && b.ReusedView;
+    total.ReusedView = total.ReusedView && (b.ReusedView || b.Tetrahedra == 0);
     total.RenderedTetrahedra += b.RenderedTetrahedra;
     for (int c = 0; c < 5; ++c)
     {

@@ -374,11 +374,8 @@ int vtkCompositionNetworkImageFilter::RequestData(
   }
 }
 
-vtkUnstructuredGrid* vtkCompositionNetworkImageFilter::PrepareTetrahedra(vtkDataSet* input)
+std::string vtkCompositionNetworkImageFilter::ArraySelectionKey()
 {
-  // Step I (cached by the pipeline while the input and the array choice
-  // stay the same).
-  const auto start = std::chrono::steady_clock::now();
   vtkInformation* request = this->GetInputArrayInformation(0);
   std::string key;
   if (request->Has(vtkDataObject::FIELD_NAME()))
@@ -393,6 +390,16 @@ vtkUnstructuredGrid* vtkCompositionNetworkImageFilter::PrepareTetrahedra(vtkData
   {
     key += ":association:" + std::to_string(request->Get(vtkDataObject::FIELD_ASSOCIATION()));
   }
+  return key;
+}
+
+vtkUnstructuredGrid* vtkCompositionNetworkImageFilter::PrepareTetrahedra(vtkDataSet* input)
+{
+  // Step I (cached by the pipeline while the input and the array choice
+  // stay the same).
+  const auto start = std::chrono::steady_clock::now();
+  vtkInformation* request = this->GetInputArrayInformation(0);
+  const std::string key = this->ArraySelectionKey();
   if (key != this->ArrayRequestKey)
   {
     this->Preprocessor->GetInputArrayInformation(0)->Copy(request);
@@ -445,8 +452,11 @@ bool vtkCompositionNetworkImageFilter::RenderTetrahedra(vtkUnstructuredGrid* tet
   vtkDataArray* scalars = cellScalars ? tets->GetCellData()->GetScalars() : tets->GetPointData()->GetScalars();
   if (tets->GetNumberOfCells() == 0)
   {
-    // (A distributed board whose region is empty.)
+    // (A distributed board whose region is empty: its statistics are of
+    // nothing rendered, not the frame before's.)
     std::fill(rgba->GetPointer(0), rgba->GetPointer(0) + 4 * static_cast<size_t>(w) * h, 0.0f);
+    this->Engine->Stats = tetflow::FrameStatistics();
+    this->Engine->BoardStats.assign(1, tetflow::FrameStatistics());
     return true;
   }
   std::string error;

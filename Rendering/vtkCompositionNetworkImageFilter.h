@@ -293,6 +293,8 @@ protected:
   bool CheckParameters();
   /** The default grey ramp and opacity over [lo, hi]. */
   void SetDefaultProperty(double lo, double hi);
+  /** The scalar array chosen (SetInputArrayToProcess), as a string. */
+  std::string ArraySelectionKey();
   /** Step I on the input: its tetrahedra (cached), or null after an error. */
   vtkUnstructuredGrid* PrepareTetrahedra(vtkDataSet* input);
   /** Steps II-VII of tets into output (Size, "RGBA"), the near and far

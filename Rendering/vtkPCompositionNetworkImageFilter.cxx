@@ -95,6 +95,15 @@ vtkPCompositionNetworkImageFilter::~vtkPCompositionNetworkImageFilter()
   this->SetController(nullptr);
 }
 
+std::string vtkPCompositionNetworkImageFilter::DistributionKey(int ranks)
+{
+  // (The preprocessor's time as the distribution left it: step I runs
+  // again if its settings change.)
+  return std::to_string(ranks) + " " + std::to_string(this->PartitionMethod) + " " +
+    std::to_string(this->PartitionCost) + " " + std::to_string(this->GetPreprocessor()->GetMTime()) + " " +
+    this->ArraySelectionKey();
+}
+
 bool vtkPCompositionNetworkImageFilter::Agree(bool ok)
 {
   int mine = ok ? 1 : 0, all = 0;
@@ -133,143 +142,167 @@ int vtkPCompositionNetworkImageFilter::RequestData(
     return 0;
   }
 
-  // Gather the pieces on rank 0 (step I runs there on the whole, so that
-  // the partition is the in-process one).
-  vtkSmartPointer<vtkUnstructuredGrid> tets;
+  // The last distribution again, if nothing it came from changed on any
+  // rank (a frame that edits the maps or moves the camera).
+  const std::string key = this->DistributionKey(P);
+  const bool same = this->Agree(this->Last.Valid && this->Last.Input == input &&
+    (!input || input->GetMTime() == this->Last.InputTime) && this->Last.Key == key);
+  std::vector<double> boxes(6 * P), bounds(6);
+  vtkSmartPointer<vtkUnstructuredGrid> mine;
   int cellScalars = 0;
   bool ok = true;
-  if (rank != 0)
+  if (same)
   {
-    vtkSmartPointer<vtkDataObject> piece;
-    if (input)
-    {
-      piece.TakeReference(input->NewInstance());
-      piece->ShallowCopy(input);
-    }
-    else
-    {
-      piece = vtkSmartPointer<vtkUnstructuredGrid>::New();
-    }
-    c->Send(piece, 0, TAG_PIECE);
+    mine = this->Last.Region;
+    boxes = this->Last.Boxes;
+    bounds = this->Last.Bounds;
+    cellScalars = this->Last.CellScalars;
   }
   else
   {
-    vtkNew<vtkAppendFilter> append;
-    append->MergePointsOn();
-    if (input && input->GetNumberOfCells() > 0)
-    {
-      append->AddInputData(input);
-    }
-    for (int r = 1; r < P; ++r)
+    this->Last = Distribution();
+    // Gather the pieces on rank 0 (step I runs there on the whole, so that
+    // the partition is the in-process one).
+    vtkSmartPointer<vtkUnstructuredGrid> tets;
+    if (rank != 0)
     {
       vtkSmartPointer<vtkDataObject> piece;
-      piece.TakeReference(c->ReceiveDataObject(r, TAG_PIECE));
-      auto* ds = vtkDataSet::SafeDownCast(piece);
-      if (ds && ds->GetNumberOfCells() > 0)
+      if (input)
       {
-        append->AddInputData(ds);
-      }
-    }
-    vtkSmartPointer<vtkUnstructuredGrid> whole;
-    if (append->GetNumberOfInputConnections(0) > 0)
-    {
-      append->Update();
-      whole = append->GetOutput();
-    }
-    ok = whole != nullptr;
-    if (!ok)
-    {
-      vtkErrorMacro("No rank has cells to render.");
-    }
-    else
-    {
-      tets = this->PrepareTetrahedra(whole);
-      ok = tets != nullptr;
-      cellScalars = ok && this->Preprocessor->GetCellScalars() ? 1 : 0;
-    }
-  }
-  if (!this->Agree(ok))
-  {
-    return 0;
-  }
-
-  // Partition into P regions on rank 0; rank r gets region r's cells.
-  std::vector<double> boxes(6 * P), bounds(6);
-  vtkSmartPointer<vtkUnstructuredGrid> mine;
-  if (rank == 0)
-  {
-    vtkNew<vtkObjectSpacePartitioner> partition;
-    partition->SetInputData(tets);
-    partition->SetNumberOfRegions(P);
-    partition->SetMethod(this->PartitionMethod);
-    partition->SetCostModel(this->PartitionCost);
-    partition->Update();
-    tets->GetBounds(bounds.data());
-    vtkMultiBlockDataSet* blocks = partition->GetOutput();
-    ok = blocks && static_cast<int>(blocks->GetNumberOfBlocks()) == P;
-    for (int r = 0; ok && r < P; ++r)
-    {
-      partition->GetRegionBox(r, &boxes[6 * r]);
-      auto* block = vtkUnstructuredGrid::SafeDownCast(blocks->GetBlock(r));
-      // The block shares all points: send only the region's.
-      vtkNew<vtkExtractCells> extract;
-      extract->SetInputData(tets);
-      vtkNew<vtkIdList> ids;
-      auto* original = block
-        ? vtkIdTypeArray::SafeDownCast(block->GetCellData()->GetArray("vtkOriginalCellIds"))
-        : nullptr;
-      for (vtkIdType k = 0; original && k < original->GetNumberOfTuples(); ++k)
-      {
-        ids->InsertNextId(original->GetValue(k));
-      }
-      extract->SetCellList(ids);
-      extract->Update();
-      vtkNew<vtkUnstructuredGrid> region;
-      region->ShallowCopy(extract->GetOutput());
-      if (r == 0)
-      {
-        mine = region;
+        piece.TakeReference(input->NewInstance());
+        piece->ShallowCopy(input);
       }
       else
       {
-        c->Send(region, r, TAG_REGION_PIECE);
+        piece = vtkSmartPointer<vtkUnstructuredGrid>::New();
+      }
+      c->Send(piece, 0, TAG_PIECE);
+    }
+    else
+    {
+      vtkNew<vtkAppendFilter> append;
+      append->MergePointsOn();
+      if (input && input->GetNumberOfCells() > 0)
+      {
+        append->AddInputData(input);
+      }
+      for (int r = 1; r < P; ++r)
+      {
+        vtkSmartPointer<vtkDataObject> piece;
+        piece.TakeReference(c->ReceiveDataObject(r, TAG_PIECE));
+        auto* ds = vtkDataSet::SafeDownCast(piece);
+        if (ds && ds->GetNumberOfCells() > 0)
+        {
+          append->AddInputData(ds);
+        }
+      }
+      vtkSmartPointer<vtkUnstructuredGrid> whole;
+      if (append->GetNumberOfInputConnections(0) > 0)
+      {
+        append->Update();
+        whole = append->GetOutput();
+      }
+      ok = whole != nullptr;
+      if (!ok)
+      {
+        vtkErrorMacro("No rank has cells to render.");
+      }
+      else
+      {
+        tets = this->PrepareTetrahedra(whole);
+        ok = tets != nullptr;
+        cellScalars = ok && this->Preprocessor->GetCellScalars() ? 1 : 0;
       }
     }
-    if (!ok)
+    if (!this->Agree(ok))
     {
-      vtkErrorMacro("The partition failed.");
+      return 0;
     }
-  }
-  else
-  {
-    vtkSmartPointer<vtkDataObject> piece;
-    piece.TakeReference(c->ReceiveDataObject(0, TAG_REGION_PIECE));
-    mine = vtkUnstructuredGrid::SafeDownCast(piece);
-    ok = mine != nullptr;
-  }
-  if (!this->Agree(ok))
-  {
-    return 0;
-  }
-  c->Broadcast(boxes.data(), 6 * P, 0);
-  c->Broadcast(bounds.data(), 6, 0);
-  c->Broadcast(&cellScalars, 1, 0);
-  // The scalar array by name (the active-attribute flag may not travel).
-  char name[256] = { 0 };
-  if (rank == 0)
-  {
-    vtkDataArray* s = cellScalars ? tets->GetCellData()->GetScalars() : tets->GetPointData()->GetScalars();
-    if (s && s->GetName())
+
+    // Partition into P regions on rank 0; rank r gets region r's cells.
+    if (rank == 0)
     {
-      std::strncpy(name, s->GetName(), sizeof(name) - 1);
+      vtkNew<vtkObjectSpacePartitioner> partition;
+      partition->SetInputData(tets);
+      partition->SetNumberOfRegions(P);
+      partition->SetMethod(this->PartitionMethod);
+      partition->SetCostModel(this->PartitionCost);
+      partition->Update();
+      tets->GetBounds(bounds.data());
+      vtkMultiBlockDataSet* blocks = partition->GetOutput();
+      ok = blocks && static_cast<int>(blocks->GetNumberOfBlocks()) == P;
+      for (int r = 0; ok && r < P; ++r)
+      {
+        partition->GetRegionBox(r, &boxes[6 * r]);
+        auto* block = vtkUnstructuredGrid::SafeDownCast(blocks->GetBlock(r));
+        // The block shares all points: send only the region's.
+        vtkNew<vtkExtractCells> extract;
+        extract->SetInputData(tets);
+        vtkNew<vtkIdList> ids;
+        auto* original = block
+          ? vtkIdTypeArray::SafeDownCast(block->GetCellData()->GetArray("vtkOriginalCellIds"))
+          : nullptr;
+        for (vtkIdType k = 0; original && k < original->GetNumberOfTuples(); ++k)
+        {
+          ids->InsertNextId(original->GetValue(k));
+        }
+        extract->SetCellList(ids);
+        extract->Update();
+        vtkNew<vtkUnstructuredGrid> region;
+        region->ShallowCopy(extract->GetOutput());
+        if (r == 0)
+        {
+          mine = region;
+        }
+        else
+        {
+          c->Send(region, r, TAG_REGION_PIECE);
+        }
+      }
+      if (!ok)
+      {
+        vtkErrorMacro("The partition failed.");
+      }
     }
-  }
-  c->Broadcast(name, sizeof(name), 0);
-  vtkDataSetAttributes* attributes =
-    cellScalars ? static_cast<vtkDataSetAttributes*>(mine->GetCellData()) : mine->GetPointData();
-  if (name[0] && attributes->GetArray(name))
-  {
-    attributes->SetActiveScalars(name);
+    else
+    {
+      vtkSmartPointer<vtkDataObject> piece;
+      piece.TakeReference(c->ReceiveDataObject(0, TAG_REGION_PIECE));
+      mine = vtkUnstructuredGrid::SafeDownCast(piece);
+      ok = mine != nullptr;
+    }
+    if (!this->Agree(ok))
+    {
+      return 0;
+    }
+    c->Broadcast(boxes.data(), 6 * P, 0);
+    c->Broadcast(bounds.data(), 6, 0);
+    c->Broadcast(&cellScalars, 1, 0);
+    // The scalar array by name (the active-attribute flag may not travel).
+    char name[256] = { 0 };
+    if (rank == 0)
+    {
+      vtkDataArray* s = cellScalars ? tets->GetCellData()->GetScalars() : tets->GetPointData()->GetScalars();
+      if (s && s->GetName())
+      {
+        std::strncpy(name, s->GetName(), sizeof(name) - 1);
+      }
+    }
+    c->Broadcast(name, sizeof(name), 0);
+    vtkDataSetAttributes* attributes =
+      cellScalars ? static_cast<vtkDataSetAttributes*>(mine->GetCellData()) : mine->GetPointData();
+    if (name[0] && attributes->GetArray(name))
+    {
+      attributes->SetActiveScalars(name);
+    }
+    this->Last.Valid = true;
+    this->Last.Input = input;
+    this->Last.InputTime = input ? input->GetMTime() : 0;
+    this->Last.Key = this->DistributionKey(P);  // (step I touched the preprocessor)
+    this->Last.Region = mine;
+    this->Last.Boxes = boxes;
+    this->Last.Bounds = bounds;
+    this->Last.CellScalars = cellScalars;
   }
   times[PHASE_DISTRIBUTE] = Now() - t0;
 

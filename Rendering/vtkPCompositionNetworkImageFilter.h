@@ -31,6 +31,8 @@
 
 #include "tetflowRenderingModule.h"
 #include "vtkCompositionNetworkImageFilter.h"
+#include "vtkSmartPointer.h"      // for Distribution
+#include "vtkUnstructuredGrid.h"  // for Distribution
 
 #include <string>
 #include <vector>
@@ -108,6 +110,23 @@ private:
   bool RunNetwork(const std::vector<int>& order, int width, int height, float* layer, float* image,
     double& bytes, int& messages);
   bool Agree(bool ok);
+  // The last distribution (gather, step I, partition, this rank's region),
+  // kept while every rank's input, the scalar array, the partition and the
+  // number of ranks stay the same: then the region is the same object, the
+  // engine keeps its prepared mesh, and a frame of the same view reuses
+  // its order and tiles (ReuseUnchangedView).
+  struct Distribution
+  {
+    bool Valid = false;
+    const void* Input = nullptr;
+    vtkMTimeType InputTime = 0;
+    std::string Key;  // ranks, partition, the array selection
+    vtkSmartPointer<vtkUnstructuredGrid> Region;
+    std::vector<double> Boxes, Bounds;
+    int CellScalars = 0;
+  };
+  Distribution Last;
+  std::string DistributionKey(int ranks);
   // The link and compositing rates of this machine, then the simulator's
   // run of the same network with them (collective; results on rank 0).
   void Predict(const std::vector<int>& order, int width, int height);

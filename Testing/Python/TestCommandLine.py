@@ -200,8 +200,16 @@ with tempfile.TemporaryDirectory() as tmp:
               and ours["seconds_per_frame"] == min(ours["rounds_seconds_per_frame"])
               and theirs["time_vs_tetflow"] == theirs["seconds_per_frame"] / ours["seconds_per_frame"],
               "bench --rounds: each mapper's best round, the ratios between best rounds")
-        check(ours["frames_reusing_the_view"] == 0,
-              "bench: every timed frame a full one (one view a round, yet none reused the frame before's)")
+        check(ours["frames_reusing_the_view"] == 0, "bench: no timed frame reused the frame before's view")
+    # The timing modes' TetFlow reuses no view (only --recolor's asks to).
+    from tetflow.bench import MapperWindow, load, make_mapper
+    from tetflow.scene import default_property
+    _, small = load(spx)
+    window = MapperWindow("tetflow", small, default_property(small), (32, 32), 1)
+    check(not make_mapper("tetflow", small).GetReuseUnchangedView() and not window.mapper.GetReuseUnchangedView()
+          and make_mapper("tetflow", small, reuse=True).GetReuseUnchangedView(),
+          "bench: TetFlow's mapper reuses no view unless asked (the timing modes' windows do not)")
+    window.close()
     rc, so, se = tetflow("bench", spx, "--mappers", "tetflow,raycast", "--frames", "2", "--size", "64x64",
                          "--rounds", "2", "--interleave", "--json", bench)
     check(rc == 0, "bench --interleave runs (%s)" % se.strip()[-200:])

@@ -6,8 +6,11 @@ in the image filter and in the mapper (with an opaque actor moved, so that the
 depth buffer the rays stop at changes under a still view).  Whatever changes
 the view misses: the camera turned by 1e-9 degrees, a new image size, another
 sort, the input's points moved (in place, and as a new dataset), and the
-option off."""
+option off.  Under MPI (two ranks), an edited frame reuses the distribution
+and every rank's view."""
 
+import os
+import subprocess
 import sys
 
 import numpy as np
@@ -163,4 +166,14 @@ for label, step, reused in steps:
           "mapper, %s: the window's image is the one without reuse, bit for bit" % label)
 for s in scenes:
     s[0].Finalize()
+
+# Distributed (vtkPCompositionNetworkImageFilter under mpirun, each rank a
+# board): the distribution and every rank's view reused (MPIReusedView.py).
+script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "MPIReusedView.py")
+p = subprocess.run(["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2", sys.executable, script],
+                   capture_output=True, text=True, timeout=600)
+print(p.stdout.strip())
+check(p.returncode == 0 and p.stdout.count("ok: MPI") == 2,
+      "MPI, two ranks: an edited frame reuses the distribution and the ranks' views (%s)"
+      % (p.stdout + p.stderr).strip()[-400:])
 sys.exit(0)
