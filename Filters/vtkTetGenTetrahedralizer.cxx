@@ -202,17 +202,20 @@ double MeshedCellsAtLeast(vtkPolyData* surface, double maximumVolume, const std:
     const double winding = angle / (4.0 * vtkMath::Pi());
     return std::fabs(inward[s] ? -winding : winding) > 0.5;
   };
-  // The smallest shell around x other than `except`, or -1.
+  // The smallest shell around x other than `except`, or -1: the first
+  // around it by increasing volume (shells nest, so it is the innermost).
+  std::vector<int> bySize(ns);
+  std::iota(bySize.begin(), bySize.end(), 0);
+  std::sort(bySize.begin(), bySize.end(), [&](int a, int b) { return volume[a] < volume[b]; });
   auto around = [&](const double x[3], int except) {
-    int best = -1;
-    for (int s = 0; s < ns; ++s)
+    for (const int s : bySize)
     {
-      if (s != except && (best < 0 || volume[s] < volume[best]) && inside(x, s))
+      if (s != except && inside(x, s))
       {
-        best = s;
+        return s;
       }
     }
-    return best;
+    return -1;
   };
   std::vector<double> regionVolume = volume;
   for (int s = 0; s < ns; ++s)
