@@ -208,35 +208,54 @@ struct Partition
     const std::vector<double>& costs = *this->Costs;
     const size_t n = costs.size();
     const double x0 = bounds[2 * axis], x1 = bounds[2 * axis + 1];
-    std::vector<double> starts(n), ends(n);
+    if (!this->Fractional)
+    {
+      std::vector<double> starts, ends, flat;
+      for (size_t c = 0; c < n; ++c)
+      {
+        const double from = boxes[6 * c + 2 * axis], to = boxes[6 * c + 2 * axis + 1];
+        if (to > from)
+        {
+          starts.push_back(from);
+          ends.push_back(to);
+        }
+        else
+        {
+          flat.push_back(from);
+        }
+      }
+      std::sort(starts.begin(), starts.end());
+      std::sort(ends.begin(), ends.end());
+      std::sort(flat.begin(), flat.end());
+      return FewestCellCuts(starts, ends, flat, x0, x1, R);
+    }
+    std::vector<double> ends(n);
     for (size_t c = 0; c < n; ++c)
     {
-      starts[c] = boxes[6 * c + 2 * axis];
       ends[c] = boxes[6 * c + 2 * axis + 1];
     }
     std::sort(ends.begin(), ends.end());
     auto endingAtOrBelow = [&](double x) {
       return static_cast<size_t>(std::upper_bound(ends.begin(), ends.end(), x) - ends.begin());
     };
-    if (!this->Fractional)
-    {
-      std::sort(starts.begin(), starts.end());
-      return FewestCellCuts(starts, endingAtOrBelow, x0, x1, R);
-    }
     // The cost below x of the cells of some width, a piecewise linear
     // function of x: its value at each breakpoint (a start or an end) and
     // its slope after it, the densities cost / width of the cells across.
     // The slope is summed with compensation (Neumaier's), since a thin
     // cell's huge density comes and goes (the difference of prefix sums of
     // densities lost all its digits there); the values add positive terms.
-    // Cells of no width weigh their whole cost at their start.
+    // Cells of no width weigh their whole cost at their start, and so do
+    // cells narrower than 2^-40 of the axis: their densities would swamp the
+    // compensation (or overflow, for a width of a denormal), and their cost
+    // moves by less than their width.
     std::vector<std::pair<double, double>> events;  // (x, density change)
     std::vector<std::pair<double, double>> flat;    // (start, cost)
     events.reserve(2 * n);
+    const double thin = std::ldexp(x1 - x0, -40);
     for (size_t c = 0; c < n; ++c)
     {
       const double from = boxes[6 * c + 2 * axis], to = boxes[6 * c + 2 * axis + 1];
-      if (to > from)
+      if (to - from > thin && std::isfinite(costs[c] / (to - from)))
       {
         const double density = costs[c] / (to - from);
         events.emplace_back(from, density);
@@ -323,21 +342,51 @@ struct Partition
     return cuts;
   }
 
-  // SlabCuts for whole cells: starts, the cells' starts in order;
-  // endingAtOrBelow(x), how many end at or below x.
-  template <typename Ending>
-  static std::vector<double> FewestCellCuts(
-    const std::vector<double>& starts, const Ending& endingAtOrBelow, double x0, double x1, int R)
+  // SlabCuts for whole cells.  A cell of some width along the axis is in
+  // the slabs it overlaps with positive length; a cell of none (flat) in
+  // the lowest slab holding its position (the region assignment below puts
+  // it by its centre; so does it a cell flat across another axis at the
+  // bounds, which is counted here by its extent).  So slab (lo, x] holds
+  // A(x) - B(lo): A(x) the cells starting below x and the flat ones at or
+  // below x, B(lo) the cells ending at or below lo and the flat ones at or
+  // below lo (the first slab, A(x)).  starts, ends, flat: sorted.
+  static std::vector<double> FewestCellCuts(const std::vector<double>& starts, const std::vector<double>& ends,
+    const std::vector<double>& flat, double x0, double x1, int R)
   {
-    const size_t n = starts.size();
+    const size_t n = starts.size() + flat.size();
+    // Each cell once, in the order A takes them in as x grows: (position,
+    // 0) for a flat cell, counted from x = position on; (start, 1), counted
+    // for x above its start.
+    std::vector<std::pair<double, int>> taken;
+    taken.reserve(n);
+    for (const double v : flat)
+    {
+      taken.emplace_back(v, 0);
+    }
+    for (const double v : starts)
+    {
+      taken.emplace_back(v, 1);
+    }
+    std::sort(taken.begin(), taken.end());
+    auto A = [&](double x) {
+      return static_cast<size_t>(std::upper_bound(flat.begin(), flat.end(), x) - flat.begin()) +
+        static_cast<size_t>(std::lower_bound(starts.begin(), starts.end(), x) - starts.begin());
+    };
+    auto B = [&](double lo) {
+      return static_cast<size_t>(std::upper_bound(ends.begin(), ends.end(), lo) - ends.begin()) +
+        static_cast<size_t>(std::upper_bound(flat.begin(), flat.end(), lo) - flat.begin());
+    };
+    auto count = [&](double a, double b) { return A(b) - (a == x0 ? 0 : B(a)); };
     // The greedy slabs of at most T cells: their cuts, or false if R do
-    // not cover the axis.
+    // not cover the axis.  The farthest cut from lo is just before the
+    // (T + B(lo))-th cell taken: at a start (A excludes the cells starting
+    // there), or just below a flat cell's position.
     auto greedy = [&](size_t T, std::vector<double>* cuts) {
       double lo = x0;
-      size_t removed = 0;  // the first slab holds every cell starting below its end
+      size_t gone = 0;  // B(lo); the first slab loses none
       for (int r = 0; r < R; ++r)
       {
-        if (n - removed <= T)
+        if (n - gone <= T)
         {
           return true;  // the rest fits this slab, to x1
         }
@@ -345,23 +394,18 @@ struct Partition
         {
           break;
         }
-        // Cut at the (T + removed)-th start: fewer than T + removed + 1
-        // cells start below it.
-        const double cut = starts[T + removed];
-        if (!(cut > lo))
+        const std::pair<double, int>& next = taken[T + gone];
+        const double cut = next.second == 1 ? next.first : std::nextafter(next.first, -HUGE_VAL);
+        if (!(cut > lo && cut < x1))
         {
           return false;  // the cells across lo alone are more than T
-        }
-        if (!(cut < x1))
-        {
-          return true;
         }
         if (cuts)
         {
           cuts->push_back(cut);
         }
         lo = cut;
-        removed = endingAtOrBelow(lo);
+        gone = B(lo);
       }
       return false;
     };
@@ -373,12 +417,8 @@ struct Partition
     }
     std::vector<double> cuts;
     greedy(highT, &cuts);
-    // Slabs to spare: split the fullest (by count) at the middle start
-    // inside it, or at its middle without one.
-    auto count = [&](double a, double b) {
-      const size_t starting = std::lower_bound(starts.begin(), starts.end(), b) - starts.begin();
-      return starting - (a == x0 ? 0 : endingAtOrBelow(a));
-    };
+    // Slabs to spare: split the fullest (by count) at the middle cell's
+    // position inside it, or at its middle without one.
     std::priority_queue<std::tuple<size_t, double, double>> slabs;
     {
       double a = x0;
@@ -389,18 +429,16 @@ struct Partition
       }
       slabs.emplace(count(a, x1), a, x1);
     }
-    std::vector<std::tuple<size_t, double, double>> unsplittable;
     while (static_cast<int>(cuts.size()) < R - 1 && !slabs.empty())
     {
       const auto [c, a, b] = slabs.top();
       slabs.pop();
-      const size_t i0 = std::upper_bound(starts.begin(), starts.end(), a) - starts.begin();
-      const size_t i1 = std::lower_bound(starts.begin(), starts.end(), b) - starts.begin();
-      double m = i1 > i0 ? starts[(i0 + i1) / 2] : 0.5 * (a + b);
+      const size_t i0 = std::upper_bound(taken.begin(), taken.end(), std::make_pair(a, 1)) - taken.begin();
+      const size_t i1 = std::lower_bound(taken.begin(), taken.end(), std::make_pair(b, 0)) - taken.begin();
+      const double m = i1 > i0 ? taken[(i0 + i1) / 2].first : 0.5 * (a + b);
       if (!(m > a && m < b))
       {
-        unsplittable.emplace_back(c, a, b);  // (no double between a and b)
-        continue;
+        continue;  // (no double between a and b)
       }
       cuts.push_back(m);
       slabs.emplace(count(a, m), a, m);

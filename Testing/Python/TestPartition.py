@@ -106,7 +106,8 @@ def slab_cuts(lo_ax, hi_ax, cost, x0, x1, R, fractional):
         else:
             width = e - s
             frm = np.maximum(s, left_from)
-            w = np.where(width > 0, c * (e - frm) / np.where(width > 0, width, 1), c)
+            # (The share inside first: a cost times a denormal width underflows.)
+            w = np.where(width > 0, c * ((e - frm) / np.where(width > 0, width, 1)), c)
             for _ in range(50):
                 m = 0.5 * (a + b)
                 span = e - frm
@@ -132,21 +133,33 @@ def quarter_area(P, C):
     return 0.25 * area
 
 
-def slab_counts(lo_ax, hi_ax, bounds):
-    """Cells in each slab between consecutive bounds (the first, every cell
-    starting below its end)."""
-    return np.array([int(((lo_ax < b) & ((hi_ax > a) | (k == 0))).sum())
-                     for k, (a, b) in enumerate(zip(bounds[:-1], bounds[1:]))])
+def placed(lo_ax, hi_ax, bounds):
+    """Cells in each slab between consecutive bounds, by the partition's
+    rule: a cell of some width in every slab it overlaps with positive
+    length, a flat one in the lowest slab holding its position."""
+    flat = hi_ax <= lo_ax
+    out = []
+    for k, (a, b) in enumerate(zip(bounds[:-1], bounds[1:])):
+        wide = ~flat & (lo_ax < b) & (hi_ax > a)
+        low = flat & (lo_ax <= b) & ((lo_ax > a) | (k == 0))
+        out.append(int(wide.sum() + low.sum()))
+    return np.array(out)
 
 
 def fewest_by_program(lo_ax, hi_ax, x0, x1, R):
-    """The least largest slab count of R slabs, cuts at the starts."""
-    cand = np.concatenate([[x0], np.unique(lo_ax[(lo_ax > x0) & (lo_ax < x1)]), [x1]])
+    """The least largest slab count of R slabs, by a dynamic program over
+    cuts at every cell's start, every flat cell's position and the double
+    below it (a cut moved right up to the next of these adds to neither
+    slab)."""
+    flat = hi_ax <= lo_ax
+    pts = np.concatenate([lo_ax, np.nextafter(lo_ax[flat], -np.inf)])
+    cand = np.concatenate([[x0], np.unique(pts[(pts > x0) & (pts < x1)]), [x1]])
     m = len(cand)
     cost = np.full((m, m), np.inf)
     for i in range(m):
         for j in range(i + 1, m):
-            cost[i, j] = int(((lo_ax < cand[j]) & ((hi_ax > cand[i]) | (i == 0))).sum())
+            cost[i, j] = placed(lo_ax, hi_ax, [cand[i], cand[j]])[0] if i == 0 else \
+                placed(lo_ax, hi_ax, [x0, cand[i], cand[j]])[1]
     best = cost[0].copy()  # one slab from x0 to each candidate
     for _ in range(R - 1):
         best = np.array([min([max(best[i], cost[i, j]) for i in range(j)], default=np.inf) for j in range(m)])
@@ -154,19 +167,29 @@ def fewest_by_program(lo_ax, hi_ax, x0, x1, R):
 
 
 def greedy_covers(lo_ax, hi_ax, x0, x1, R, T):
-    """Whether R slabs of at most T cells, each as wide as T allows, cover the axis."""
-    starts, lo, removed, n = np.sort(lo_ax), x0, 0, len(lo_ax)
+    """Whether R slabs of at most T cells, each reaching as far as T allows,
+    cover the axis (the farthest reach is optimal where a slab's count grows
+    with its end and shrinks with its start).  A slab (lo, x] holds, by the
+    rule, the cells starting below x and the flat ones at or below x, less
+    (after the first slab) the cells ending at or below lo and the flat ones
+    at or below lo."""
+    flat = hi_ax <= lo_ax
+    fs, st, en = np.sort(lo_ax[flat]), np.sort(lo_ax[~flat]), np.sort(hi_ax[~flat])
+    ends = np.unique(np.concatenate([st, np.nextafter(fs, -np.inf), [x1]]))
+    below = np.searchsorted(fs, ends, "right") + np.searchsorted(st, ends, "left")
+    lo, n = x0, len(lo_ax)
     for r in range(R):
-        if n - removed <= T:
+        gone = 0 if r == 0 else int(np.searchsorted(en, lo, "right") + np.searchsorted(fs, lo, "right"))
+        if n - gone <= T:
             return True
         if r == R - 1:
             return False
-        cut = starts[T + removed]
-        if cut <= lo:
+        fits = (ends > lo) & (below - gone <= T)
+        if not fits.any():
             return False
-        if cut >= x1:
+        lo = ends[fits].max()
+        if lo >= x1:
             return True
-        lo, removed = cut, int((hi_ax <= cut).sum())
     return False
 
 
@@ -187,18 +210,21 @@ def check_slab_cuts(label, grid, lo_c, hi_c, costs, Rs, program=False):
             if model == 1:
                 want = slab_cuts(lo_c[:, axis], hi_c[:, axis], cost, x0, x1, R, True)
                 d = float(np.abs(got - want).max()) / (x1 - x0)
-                # (The sums differ in their rounding only.)
+                # (The sums differ in their rounding only, and cells narrower
+                # than 2^-40 of the axis weigh at their start.)
                 check(d <= 1e-11, "%s, slabs, area cost, R=%d: the cuts of the definition (%.1e of the extent)"
                       % (label, R, d))
                 continue
-            counts = slab_counts(lo_c[:, axis], hi_c[:, axis], np.concatenate([[x0], got, [x1]]))
-            T = int(counts.max())
+            # The regions' own cells, and the count by the rule.
+            held = np.array([p.GetOutput().GetBlock(r).GetNumberOfCells() for r in range(R)])
+            counts = placed(lo_c[:, axis], hi_c[:, axis], np.concatenate([[x0], got, [x1]]))
+            T = int(held.max())
             least = (fewest_by_program(lo_c[:, axis], hi_c[:, axis], x0, x1, R) if program
                      else T if not greedy_covers(lo_c[:, axis], hi_c[:, axis], x0, x1, R, T - 1) else None)
-            check(bool((np.diff(got) > 0).all()) and least == T,
-                  "%s, slabs, cells cost, R=%d: the largest slab holds %d cells, the least R slabs can (%s; "
-                  "max/mean %.3f)" % (label, R, T, "a dynamic program" if program else
-                                      "%d cannot cover the axis" % (T - 1), T / counts.mean()))
+            check(bool((np.diff(got) > 0).all()) and (held == counts).all() and least == T,
+                  "%s, slabs, cells cost, R=%d: the regions hold the cells the rule places, the largest %d, the "
+                  "least R slabs can (%s; max/mean %.3f)" % (label, R, T, "a dynamic program" if program else
+                                                              "%d cannot cover the axis" % (T - 1), T / held.mean()))
 
 
 check_slab_cuts("Blunt Fin", tets, lo, hi, (np.ones(n), quarter_area(P, C)), (2, 7, 36, 100))
@@ -254,9 +280,33 @@ for offset in (0.0, 1e6):
           % (widths.min(), widths.max(), offset))
     check_slab_cuts("2000 random tetrahedra, 200 thin, at %g" % offset, grid_of(corners, tetras), lo_t, hi_t,
                     (np.ones(2000), quarter_area(corners, tetras)), (2, 7, 36))
+# Cells a denormal or 1e-40 wide among ordinary ones: their density cost /
+# width overflowed (NaN from then on: every slope after them 0) or swamped
+# the compensation; they weigh at their start now, as their width allows.
+# (Away from the cuts: a cut on cells of no width may put their cost on
+# either side by rounding, and the cuts after it move with it.)
+base = rng.random((300, 1, 3)) * [10, 1, 1] - [5, 0, 0]
+corners = (base + rng.random((300, 4, 3)) * 0.3).reshape(-1, 3)
+for k, width in enumerate((5e-324, 1e-40, 3.1e-39, 7.7e-38)):  # at x = 0, mid-axis
+    corners[4 * k:4 * k + 4, 0] = [0.0, width, 0.0, 0.0]
+tetras = np.arange(1200).reshape(300, 4)
+lo_t, hi_t = corners[tetras].min(axis=1), corners[tetras].max(axis=1)
+with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+    check(bool(((hi_t - lo_t)[:4, 0] > 0).all()), "four cells %s wide" % list((hi_t - lo_t)[:4, 0]))
+    check_slab_cuts("300 random tetrahedra, four a denormal to 1e-37 wide", grid_of(corners, tetras), lo_t, hi_t,
+                    (np.ones(300), quarter_area(corners, tetras)), (3, 5))
 # Forty small tetrahedra of random sizes along x, for the dynamic program.
 centres = rng.random((40, 1, 3)) * [10, 1, 1]
 corners = (centres + rng.normal(size=(40, 4, 3)) * rng.random((40, 1, 1)) * [1.5, 0.3, 0.3]).reshape(-1, 3)
 small = np.arange(160).reshape(40, 4)
 check_slab_cuts("forty random tetrahedra", grid_of(corners, small), corners[small].min(axis=1),
                 corners[small].max(axis=1), (np.ones(40),), (2, 3, 5, 8), program=True)
+# ... and ten flat ones, each at another's start (a start and a flat cell's
+# position tie there), for the program too.
+lows = corners[small].min(axis=1)
+flat_corners = corners[small[:10]].copy()
+flat_corners[:, :, 0] = lows[10:20, 0][:, None]
+both = np.concatenate([corners, flat_corners.reshape(-1, 3)])
+cells50 = np.arange(200).reshape(50, 4)
+check_slab_cuts("forty random tetrahedra and ten flat", grid_of(both, cells50), both[cells50].min(axis=1),
+                both[cells50].max(axis=1), (np.ones(50),), (2, 3, 5, 8), program=True)
