@@ -39,25 +39,28 @@ namespace
 // region it meshes, over the smallest volume bound there (the global one,
 // or its region's), summed; a region without a bound counts none.
 //   The surface's edge-connected shells are oriented each by a walk across
-// its edges, and outward by the sign of its volume (its triangles' signed
-// volumes about its first point, precise far from the origin).  A point is
-// inside a shell where its winding number (the solid angles of the shell's
-// triangles, van Oosterom and Strackee's formula, over 4 pi) is 1, outside
-// where it is 0.  Shells cannot cross, so they nest: the regions TetGen
-// meshes are each shell's inside less its children's, the region of a
-// point is that of the smallest shell around it, and a hole empties its
+// its edges; a shell's volume is its triangles' signed volumes about its
+// first point (precise far from the origin).  A point is inside a shell
+// where its winding number (the solid angles of the shell's triangles, van
+// Oosterom and Strackee's formula, over 4 pi) is +-1, outside where it is
+// 0, on it where it is 1/2.  Shells cannot cross, so they nest: the regions
+// TetGen meshes are each shell's inside less its children's, the region of
+// a point is that of the smallest shell around it, and a hole empties its
 // region.  The quality bound only adds cells.  Returns 0 where no bound
-// applies or the shells cannot be oriented; enclosed: the volume meshed.
+// applies or the shells cannot be oriented; enclosed: the volume meshed;
+// problem: why the holes and seeds cannot be placed (one on a surface,
+// which TetGen may take for either side), else empty.
 double MeshedCellsAtLeast(vtkPolyData* surface, double maximumVolume, const std::vector<double>& holes,
-  const std::vector<double>& regions, double& enclosed)
+  const std::vector<double>& regions, double& enclosed, std::string& problem)
 {
   enclosed = 0.0;
+  problem.clear();
   bool bounded = maximumVolume > 0.0;
   for (size_t r = 0; r + 5 <= regions.size(); r += 5)
   {
     bounded = bounded || regions[r + 4] > 0.0;
   }
-  if (!bounded)
+  if (!bounded && holes.empty() && regions.empty())
   {
     return 0.0;
   }
@@ -146,7 +149,6 @@ double MeshedCellsAtLeast(vtkPolyData* surface, double maximumVolume, const std:
     surface->GetPoint(tri[t][flipped[t] ? 1 : 2], p[2]);
   };
   std::vector<double> volume(ns, 0.0), box(6 * ns);
-  std::vector<char> inward(ns, 0);
   for (int s = 0; s < ns; ++s)
   {
     double o[3], p[3][3];
@@ -170,10 +172,17 @@ double MeshedCellsAtLeast(vtkPolyData* surface, double maximumVolume, const std:
       six += p[0][0] * (p[1][1] * p[2][2] - p[1][2] * p[2][1]) - p[0][1] * (p[1][0] * p[2][2] - p[1][2] * p[2][0]) +
         p[0][2] * (p[1][0] * p[2][1] - p[1][1] * p[2][0]);
     }
-    inward[s] = six < 0.0;
     volume[s] = std::fabs(six) / 6.0;
   }
-  // Whether x is inside shell s.
+  // Whether x is inside shell s (s listed in onShells where x is on it).
+  std::vector<int> onShells;
+  std::vector<double> tolerance(ns);
+  for (int s = 0; s < ns; ++s)
+  {
+    const double* b = &box[6 * s];
+    tolerance[s] = 1e-12 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+                                 (b[5] - b[4]) * (b[5] - b[4]));
+  }
   auto inside = [&](const double x[3], int s) {
     const double* b = &box[6 * s];
     if (x[0] < b[0] || x[0] > b[1] || x[1] < b[2] || x[1] > b[3] || x[2] < b[4] || x[2] > b[5])
@@ -196,11 +205,35 @@ double MeshedCellsAtLeast(vtkPolyData* surface, double maximumVolume, const std:
       auto dot = [&](int i, int j) { return p[i][0] * p[j][0] + p[i][1] * p[j][1] + p[i][2] * p[j][2]; };
       const double det = p[0][0] * (p[1][1] * p[2][2] - p[1][2] * p[2][1]) -
         p[0][1] * (p[1][0] * p[2][2] - p[1][2] * p[2][0]) + p[0][2] * (p[1][0] * p[2][1] - p[1][1] * p[2][0]);
+      // On the triangle (within 1e-12 of the shell's size of its plane, its
+      // barycentric coordinates not below -1e-9): the winding number there
+      // is 0 or 1 by the sign of a zero, not 1/2.
+      double e1[3], e2[3], nrm[3];
+      for (int d = 0; d < 3; ++d)
+      {
+        e1[d] = p[1][d] - p[0][d];
+        e2[d] = p[2][d] - p[0][d];
+      }
+      vtkMath::Cross(e1, e2, nrm);
+      const double nn = vtkMath::Dot(nrm, nrm);
+      if (det * det <= tolerance[s] * tolerance[s] * nn && nn > 0.0)
+      {
+        bool within = true;
+        for (int k = 0; k < 3; ++k)
+        {
+          double c[3];
+          vtkMath::Cross(p[k], p[(k + 1) % 3], c);
+          within = within && vtkMath::Dot(c, nrm) >= -1e-9 * nn;
+        }
+        if (within && (onShells.empty() || onShells.back() != s))
+        {
+          onShells.push_back(s);
+        }
+      }
       angle += 2.0 * std::atan2(det, len[0] * len[1] * len[2] + dot(0, 1) * len[2] + dot(0, 2) * len[1] +
                                        dot(1, 2) * len[0]);
     }
-    const double winding = angle / (4.0 * vtkMath::Pi());
-    return std::fabs(inward[s] ? -winding : winding) > 0.5;
+    return std::fabs(angle / (4.0 * vtkMath::Pi())) > 0.5;
   };
   // The smallest shell around x other than `except`, or -1: the first
   // around it by increasing volume (shells nest, so it is the innermost).
@@ -218,6 +251,7 @@ double MeshedCellsAtLeast(vtkPolyData* surface, double maximumVolume, const std:
     return -1;
   };
   std::vector<double> regionVolume = volume;
+  std::vector<int> parentOf(ns, -1);
   for (int s = 0; s < ns; ++s)
   {
     // A point of the shell that no other shell passes through: the centre
@@ -231,15 +265,28 @@ double MeshedCellsAtLeast(vtkPolyData* surface, double maximumVolume, const std:
       x[d] = (p[0][d] + p[1][d] + p[2][d]) / 3.0;
     }
     const int parent = around(x, s);
+    parentOf[s] = parent;
     if (parent >= 0)
     {
       regionVolume[parent] -= volume[s];
     }
   }
+  // A hole or seed on a surface: TetGen may take either side; refused.
+  auto regionOf = [&](const double* x, const char* what, size_t index) {
+    onShells.clear();
+    const int s = around(x, -1);
+    if (!onShells.empty() && problem.empty())
+    {
+      problem = std::string(what) + " " + std::to_string(index) + " (" + std::to_string(x[0]) + ", " +
+        std::to_string(x[1]) + ", " + std::to_string(x[2]) +
+        ") lies on the surface, where TetGen may take either side";
+    }
+    return s;
+  };
   std::vector<char> hole(ns, 0);
   for (size_t h = 0; h + 3 <= holes.size(); h += 3)
   {
-    const int s = around(&holes[h], -1);
+    const int s = regionOf(&holes[h], "Hole", h / 3);
     if (s >= 0)
     {
       hole[s] = 1;
@@ -252,11 +299,15 @@ double MeshedCellsAtLeast(vtkPolyData* surface, double maximumVolume, const std:
   std::vector<double> seeded(ns, 0.0);  // 0: no seed yet
   for (size_t r = 0; r + 5 <= regions.size(); r += 5)
   {
-    const int s = around(&regions[r], -1);
+    const int s = regionOf(&regions[r], "Region seed", r / 5);
     if (s >= 0 && seeded[s] == 0.0)
     {
       seeded[s] = regions[r + 4] > 0.0 ? regions[r + 4] : HUGE_VAL;
     }
+  }
+  if (!problem.empty() || !bounded)
+  {
+    return 0.0;
   }
   std::vector<double> limit(ns, maximumVolume > 0.0 ? maximumVolume : HUGE_VAL);
   for (int s = 0; s < ns; ++s)
@@ -453,9 +504,20 @@ int vtkTetGenTetrahedralizer::RequestData(
   // TetGen's int counts) is refused here: TetGen out of memory frees its
   // memory and throws, as on a self-intersecting surface (above), and the
   // unwinding frees it again.  TetGen and the output take ~300 bytes a cell.
+  // (Not with PreserveSurface: TetGen then splits no boundary face, and a
+  // thin region meets no volume bound: a 10 x 10 x 0.05 box, 6 cells at
+  // any bound, where its volume over 1e-3 is 5000.)
   {
     double enclosed = 0.0;
-    const double cells = MeshedCellsAtLeast(surface, this->MaximumVolume, this->Holes, this->Regions, enclosed);
+    std::string problem;
+    const double bound =
+      MeshedCellsAtLeast(surface, this->MaximumVolume, this->Holes, this->Regions, enclosed, problem);
+    if (!problem.empty())
+    {
+      vtkErrorMacro(<< problem << ".");
+      return 0;
+    }
+    const double cells = this->PreserveSurface ? 0.0 : bound;
     const double need = 300.0 * cells, available = tetflow::AvailableMemory();
     if (cells > std::numeric_limits<int>::max() || (available > 0.0 && need > 0.8 * available))
     {

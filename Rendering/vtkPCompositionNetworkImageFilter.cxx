@@ -29,7 +29,26 @@
 #include <cstring>
 
 vtkStandardNewMacro(vtkPCompositionNetworkImageFilter);
-vtkCxxSetObjectMacro(vtkPCompositionNetworkImageFilter, Controller, vtkMultiProcessController);
+
+void vtkPCompositionNetworkImageFilter::SetController(vtkMultiProcessController* controller)
+{
+  if (controller == this->Controller)
+  {
+    return;
+  }
+  this->Last = Distribution();  // (another controller may number the ranks otherwise)
+  vtkMultiProcessController* old = this->Controller;
+  this->Controller = controller;
+  if (controller)
+  {
+    controller->Register(this);
+  }
+  if (old)
+  {
+    old->UnRegister(this);
+  }
+  this->Modified();
+}
 
 namespace
 {
@@ -99,7 +118,9 @@ std::string vtkPCompositionNetworkImageFilter::DistributionKey(int ranks)
 {
   // (The preprocessor's time as the distribution left it: step I runs
   // again if its settings change.)
-  return std::to_string(ranks) + " " + std::to_string(this->PartitionMethod) + " " +
+  // (This rank's number too; SetController forgets the distribution.)
+  return std::to_string(this->Controller->GetLocalProcessId()) + " " + std::to_string(ranks) + " " +
+    std::to_string(this->PartitionMethod) + " " +
     std::to_string(this->PartitionCost) + " " + std::to_string(this->GetPreprocessor()->GetMTime()) + " " +
     this->ArraySelectionKey();
 }
@@ -153,6 +174,7 @@ int vtkPCompositionNetworkImageFilter::RequestData(
   bool ok = true;
   if (same)
   {
+    this->PreprocessTime = 0.0;  // (step I did not run, as when the serial filter's is cached)
     mine = this->Last.Region;
     boxes = this->Last.Boxes;
     bounds = this->Last.Bounds;

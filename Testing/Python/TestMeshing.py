@@ -183,9 +183,8 @@ def shell_volume(radius):
     return abs(np.einsum("ni,ni->n", SP[ST[:, 0]], np.cross(SP[ST[:, 1]], SP[ST[:, 2]])).sum() / 6.0)
 
 
-def refusal(algorithm):
-    """The volume TetGen's bound check says the regions meshed enclose, or
-    None if the algorithm did not refuse its bound."""
+def errors_of(algorithm):
+    """The error messages of the algorithm's update."""
     said = []
 
     @vtk.calldata_type(vtk.VTK_STRING)
@@ -194,7 +193,13 @@ def refusal(algorithm):
 
     algorithm.AddObserver(vtk.vtkCommand.ErrorEvent, on_error)
     algorithm.Update()
-    for message in said:
+    return said
+
+
+def refusal(algorithm):
+    """The volume TetGen's bound check says the regions meshed enclose, or
+    None if the algorithm did not refuse its bound."""
+    for message in errors_of(algorithm):
         if "the regions meshed enclose " in message:
             return float(message.split("the regions meshed enclose ")[1].split(")")[0])
     return None
@@ -260,6 +265,36 @@ check(t.GetOutput().GetNumberOfCells() > 400 and set(attributes) == {1.0},
       % (t.GetOutput().GetNumberOfCells(), sorted(set(attributes))))
 check(fails(tetgen(balls(1.0), 0.0, regions=[(0.5, 0, 0, 2.0, 1e-12), (0, 0, 0, 1.0, 1e-2)])),
       "TetGen: ... and, the other way round, refused")
+# A hole or seed on the surface: TetGen may take either side; an error.
+def closed_box(x, y, z):
+    """A box's surface, triangles on shared points."""
+    box = vtk.vtkCubeSource()
+    box.SetXLength(x)
+    box.SetYLength(y)
+    box.SetZLength(z)
+    merged = vtk.vtkCleanPolyData()
+    merged.SetInputConnection(box.GetOutputPort())
+    tri3 = vtk.vtkTriangleFilter()
+    tri3.SetInputConnection(merged.GetOutputPort())
+    tri3.Update()
+    return tri3.GetOutput()
+
+
+for label, kw in (("a hole", {"holes": [(0.1, 0.2, 0.5)]}), ("a region seed", {"regions": [(0.5, 0.1, 0.2, 1, 0.1)]}),
+                  ("a hole on an edge", {"holes": [(0.5, 0.5, 0.1)]}), ("a hole at a corner", {"holes": [(0.5, 0.5, 0.5)]})):
+    said = errors_of(tetgen(closed_box(1, 1, 1), 0.0, **kw))
+    check(any("lies on the surface" in m for m in said), "TetGen: %s on the surface is an error (%s)"
+          % (label, said[0].strip().split("): ")[-1] if said else None))
+t = tetgen(closed_box(1, 1, 1), 0.0, holes=[(0.1, 0.2, 0.49)])
+check(fails(t), "TetGen: ... a hole just inside empties the box (no cells)")
+# With PreserveSurface a thin box keeps its few cells whatever the bound
+# (no boundary face is split): not refused by the volume over the bound.
+t = tetgen(closed_box(10, 10, 0.05), 1e-12)
+t.SetPreserveSurface(True)
+t.Update()
+check(0 < t.GetOutput().GetNumberOfCells() < 100,
+      "TetGen: a 10 x 10 x 0.05 box with PreserveSurface and a bound of 1e-12 is meshed (%d cells)"
+      % t.GetOutput().GetNumberOfCells())
 # Half the triangles of a ball reversed: oriented by the walk over its edges.
 half = vtk.vtkPolyData()
 half.DeepCopy(balls(1.0))
