@@ -43,7 +43,8 @@ namespace
 // first point (precise far from the origin).  A point is inside a shell
 // where its winding number (the solid angles of the shell's triangles, van
 // Oosterom and Strackee's formula, over 4 pi) is +-1, outside where it is
-// 0, on it where it is 1/2.  Shells cannot cross, so they nest: the regions
+// 0 (on a triangle it is either, by the sign of a zero: a point there is
+// found by its distance to the triangle).  Shells cannot cross, so they nest: the regions
 // TetGen meshes are each shell's inside less its children's, the region of
 // a point is that of the smallest shell around it, and a hole empties its
 // region.  The quality bound only adds cells.  Returns 0 where no bound

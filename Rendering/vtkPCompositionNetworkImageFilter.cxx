@@ -116,13 +116,12 @@ vtkPCompositionNetworkImageFilter::~vtkPCompositionNetworkImageFilter()
 
 std::string vtkPCompositionNetworkImageFilter::DistributionKey(int ranks)
 {
-  // (The preprocessor's time as the distribution left it: step I runs
-  // again if its settings change.)
-  // (This rank's number too; SetController forgets the distribution.)
+  // This rank's number, the ranks, the partition, the preprocessor's time
+  // as the distribution left it (step I runs again if its settings
+  // change) and the array.  (SetController forgets the distribution.)
   return std::to_string(this->Controller->GetLocalProcessId()) + " " + std::to_string(ranks) + " " +
-    std::to_string(this->PartitionMethod) + " " +
-    std::to_string(this->PartitionCost) + " " + std::to_string(this->GetPreprocessor()->GetMTime()) + " " +
-    this->ArraySelectionKey();
+    std::to_string(this->PartitionMethod) + " " + std::to_string(this->PartitionCost) + " " +
+    std::to_string(this->GetPreprocessor()->GetMTime()) + " " + this->ArraySelectionKey();
 }
 
 bool vtkPCompositionNetworkImageFilter::Agree(bool ok)
