@@ -13,7 +13,7 @@ import vtk
 from vtkmodules.util import numpy_support as ns
 
 import tetflow
-from tetflow_testing import check
+from tetflow_testing import check, double_points
 
 vtk.vtkLogger.SetStderrVerbosity(vtk.vtkLogger.VERBOSITY_OFF)
 
@@ -229,11 +229,7 @@ cube_pts = [(x, y, z) for x in (0, 1) for y in (0, 1) for z in (0, 1)]
 cube_pts += [(x, y, z) for x in (0.02, 0.98) for y in (0.02, 0.98) for z in (0.02, 0.98)][1:]
 quads = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]
 cubes = vtk.vtkPolyData()
-points = vtk.vtkPoints()
-points.SetDataTypeToDouble()
-for q in cube_pts:
-    points.InsertNextPoint(*q)
-cubes.SetPoints(points)
+cubes.SetPoints(double_points(cube_pts))
 faces = vtk.vtkCellArray()
 for shift in (lambda k: 7 + k if k else 0, lambda k: k):  # the inner cube's triangles first
     for q in quads:

@@ -8,7 +8,7 @@ import vtk
 from vtkmodules.util import numpy_support as ns
 
 import tetflow
-from tetflow_testing import check, dataset, tetrahedralize
+from tetflow_testing import check, dataset, double_points, tetrahedralize
 
 tets = tetrahedralize(*dataset("bluntfin"))
 n = tets.GetNumberOfCells()
@@ -249,11 +249,7 @@ cells[:60] = flat
 
 def grid_of(points, cells):
     grid = vtk.vtkUnstructuredGrid()
-    pts = vtk.vtkPoints()
-    pts.SetDataTypeToDouble()
-    for q in points:
-        pts.InsertNextPoint(*q)
-    grid.SetPoints(pts)
+    grid.SetPoints(double_points(points))
     for c in cells:
         grid.InsertNextCell(vtk.VTK_TETRA, 4, [int(i) for i in c])
     return grid

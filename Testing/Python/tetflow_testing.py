@@ -57,6 +57,15 @@ def tetrahedralize(grid, array):
     return pre.GetOutput()
 
 
+def double_points(points):
+    """vtkPoints in double of a list of (x, y, z)."""
+    p = vtk.vtkPoints()
+    p.SetDataTypeToDouble()
+    for x in points:
+        p.InsertNextPoint(*x)
+    return p
+
+
 def tetrahedra_from_lists(points, cells, scalar=True):
     """A vtkUnstructuredGrid of VTK_TETRA cells given as id lists of any
     length (malformed ones included, for the tests of bad input), with the
