@@ -183,9 +183,7 @@ struct Partition
   }
 
   // The slabs' R - 1 cuts along axis over bounds (the cells' boxes' union),
-  // from the cells sorted once by start and by end.  A slab (lo, x) holds
-  // the cells starting below x less those ending at or below lo (the first
-  // slab, every cell starting below x).
+  // from the cells sorted once by start and by end.
   //   Fractional (area) cost: a cell spreads its cost evenly over its
   // extent (the other axes span the bounds, so its share there is 1), the
   // slabs' costs add up to the total, and slab r takes one board's share of
@@ -201,7 +199,8 @@ struct Partition
   // as wide as T allows, cover the axis in R (a count rises with the
   // slab's end and falls with its start, so each greedy cut lies no further
   // left for a larger T, and the slabs needed fall with T: a binary search
-  // over T); slabs to spare split the fullest slab at its middle start.
+  // over T); slabs to spare split the fullest slab.  (What a slab holds:
+  // FewestCellCuts.)
   std::vector<double> SlabCuts(const double bounds[6], int axis, int R) const
   {
     const std::vector<double>& boxes = *this->CellBoxes;
@@ -593,10 +592,10 @@ int vtkObjectSpacePartitioner::RequestData(
   part.Costs = &costs;
   part.CellBoxes = &boxes;
   part.Fractional = this->CostModel == COST_AREA;
-  std::vector<vtkIdType> order(n);
-  std::iota(order.begin(), order.end(), 0);
   if (this->Method == KD_TREE)
   {
+    std::vector<vtkIdType> order(n);
+    std::iota(order.begin(), order.end(), 0);
     part.KdTree(order, bounds, R);
   }
   else
@@ -609,7 +608,7 @@ int vtkObjectSpacePartitioner::RequestData(
         axis = d;
       }
     }
-    // Slab r takes one board's share of what is left, by the same balanced cut.
+    // The slabs along the longest axis (SlabCuts).
     double box[6];
     std::copy(bounds, bounds + 6, box);
     for (const double cut : part.SlabCuts(bounds, axis, R))
