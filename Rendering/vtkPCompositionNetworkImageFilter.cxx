@@ -338,6 +338,9 @@ int vtkPCompositionNetworkImageFilter::RequestData(
   {
     return 0;
   }
+  // Every rank is a board: the frame reused the view if every rank with
+  // cells did (an empty region has nothing to make or to keep).
+  this->Engine->Stats.ReusedView = this->Agree(mine->GetNumberOfCells() == 0 || this->Engine->Stats.ReusedView);
   times[PHASE_RENDER] = Now() - t1;
 
   // The network: the regions' order for this view, then the schedule.

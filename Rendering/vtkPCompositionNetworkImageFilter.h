@@ -21,7 +21,9 @@
  *
  * Measured per rank and gathered on rank 0: the seconds spent receiving the
  * piece, rendering, and compositing/communicating, and the bytes sent
- * (GetRankTime, GetRankBytesSent).  Every rank agrees on failure: an error
+ * (GetRankTime, GetRankBytesSent).  GetReusedView() says on every rank
+ * whether every rank with cells reused its view (a rank whose region is
+ * empty has nothing to make or keep).  Every rank agrees on failure: an error
  * on any rank (a bad input, an empty mesh) makes all of them return an
  * error, none waits forever.
  */

@@ -168,12 +168,14 @@ for s in scenes:
     s[0].Finalize()
 
 # Distributed (vtkPCompositionNetworkImageFilter under mpirun, each rank a
-# board): the distribution and every rank's view reused (MPIReusedView.py).
+# board): the distribution and every rank's view reused (MPIReusedView.py),
+# also where a rank's region is empty.
 script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "MPIReusedView.py")
-p = subprocess.run(["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2", sys.executable, script],
-                   capture_output=True, text=True, timeout=600)
-print(p.stdout.strip())
-check(p.returncode == 0 and p.stdout.count("ok: MPI") == 2,
-      "MPI, two ranks: an edited frame reuses the distribution and the ranks' views (%s)"
-      % (p.stdout + p.stderr).strip()[-400:])
+for ranks, mode in ((2, []), (4, ["empty"])):
+    p = subprocess.run(["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), sys.executable, script]
+                       + mode, capture_output=True, text=True, timeout=600)
+    print(p.stdout.strip())
+    check(p.returncode == 0 and p.stdout.count("ok: MPI") == 2,
+          "MPI, %d ranks%s: an edited frame reuses the distribution and the ranks' views (%s)"
+          % (ranks, ", one region empty" if mode else "", (p.stdout + p.stderr).strip()[-400:]))
 sys.exit(0)
