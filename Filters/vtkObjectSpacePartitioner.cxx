@@ -38,6 +38,29 @@ double TriangleArea(const double a[3], const double b[3], const double c[3])
   return 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
 }
 
+// The middle of box b along axis d (exactly its position where it has no
+// width there; halves first, so that the sum cannot overflow).
+double BoxCentre(const double* b, int d)
+{
+  return b[2 * d] == b[2 * d + 1] ? b[2 * d] : 0.5 * b[2 * d] + 0.5 * b[2 * d + 1];
+}
+
+// Whether box b, of some width along axis or not, has none across another
+// axis at the bounds' face there: it then meets no slab's interior (each
+// slab spans the bounds across the axis), and the placement gives the
+// cell to the lowest slab holding its centre.
+bool FlatOnBounds(const double* b, const double bounds[6], int axis)
+{
+  for (int d = 0; d < 3; ++d)
+  {
+    if (d != axis && b[2 * d] == b[2 * d + 1] && (b[2 * d] == bounds[2 * d] || b[2 * d] == bounds[2 * d + 1]))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 struct Partition
 {
   const std::vector<double>* Costs;
@@ -212,8 +235,13 @@ struct Partition
       std::vector<double> starts, ends, flat;
       for (size_t c = 0; c < n; ++c)
       {
-        const double from = boxes[6 * c + 2 * axis], to = boxes[6 * c + 2 * axis + 1];
-        if (to > from)
+        const double* b = &boxes[6 * c];
+        const double from = b[2 * axis], to = b[2 * axis + 1];
+        if (FlatOnBounds(b, bounds, axis))
+        {
+          flat.push_back(BoxCentre(b, axis));
+        }
+        else if (to > from)
         {
           starts.push_back(from);
           ends.push_back(to);
@@ -246,15 +274,22 @@ struct Partition
     // Cells of no width weigh their whole cost at their start, and so do
     // cells narrower than 2^-40 of the axis: their densities would swamp the
     // compensation (or overflow, for a width of a denormal), and their cost
-    // moves by less than their width.
+    // moves by less than their width.  A cell flat on the bounds across
+    // another axis weighs it at its centre, where the placement puts it
+    // whole (FlatOnBounds).
     std::vector<std::pair<double, double>> events;  // (x, density change)
-    std::vector<std::pair<double, double>> flat;    // (start, cost)
+    std::vector<std::pair<double, double>> flat;    // (position, cost)
     events.reserve(2 * n);
     const double thin = std::ldexp(x1 - x0, -40);
     for (size_t c = 0; c < n; ++c)
     {
-      const double from = boxes[6 * c + 2 * axis], to = boxes[6 * c + 2 * axis + 1];
-      if (to - from > thin && std::isfinite(costs[c] / (to - from)))
+      const double* b = &boxes[6 * c];
+      const double from = b[2 * axis], to = b[2 * axis + 1];
+      if (FlatOnBounds(b, bounds, axis))
+      {
+        flat.emplace_back(BoxCentre(b, axis), costs[c]);
+      }
+      else if (to - from > thin && std::isfinite(costs[c] / (to - from)))
       {
         const double density = costs[c] / (to - from);
         events.emplace_back(from, density);
@@ -343,9 +378,10 @@ struct Partition
 
   // SlabCuts for whole cells.  A cell of some width along the axis is in
   // the slabs it overlaps with positive length; a cell of none (flat) in
-  // the lowest slab holding its position (the region assignment below puts
-  // it by its centre; so does it a cell flat across another axis at the
-  // bounds, which is counted here by its extent).  So slab (lo, x] holds
+  // the lowest slab holding its position, as the placement puts it by its
+  // box's centre; so is a cell flat across another axis on the bounds,
+  // which meets no slab's interior (FlatOnBounds), at its centre's
+  // position.  So slab (lo, x] holds
   // A(x) - B(lo): A(x) the cells starting below x and the flat ones at or
   // below x, B(lo) the cells ending at or below lo and the flat ones at or
   // below lo (the first slab, A(x)).  starts, ends, flat: sorted.
@@ -490,8 +526,8 @@ int vtkObjectSpacePartitioner::RequestData(
   }
   const vtkIdType n = input->GetNumberOfCells();
 
-  // Per cell: bounding box, centroid, cost.
-  std::vector<double> boxes(6 * n), centroids(3 * n), costs(n);
+  // Per cell: bounding box, cost.
+  std::vector<double> boxes(6 * n), costs(n);
   {
     vtkNew<vtkGenericCell> cell;
     vtkNew<vtkIdList> ids;
@@ -501,10 +537,8 @@ int vtkObjectSpacePartitioner::RequestData(
     {
       input->GetCellPoints(c, ids);
       double* b = &boxes[6 * c];
-      double* m = &centroids[3 * c];
       b[0] = b[2] = b[4] = VTK_DOUBLE_MAX;
       b[1] = b[3] = b[5] = -VTK_DOUBLE_MAX;
-      m[0] = m[1] = m[2] = 0.0;
       const vtkIdType np = ids->GetNumberOfIds();
       // Every cell is checked before it is read: a region's cells are
       // those whose boxes meet it, and a box of NaN meets none (the cell
@@ -540,7 +574,6 @@ int vtkObjectSpacePartitioner::RequestData(
         {
           b[2 * d] = std::min(b[2 * d], x[d]);
           b[2 * d + 1] = std::max(b[2 * d + 1], x[d]);
-          m[d] += x[d] / std::max<vtkIdType>(1, np);
         }
       }
       if (this->CostModel == COST_CELLS)
@@ -709,9 +742,10 @@ int vtkObjectSpacePartitioner::RequestData(
     }
     if (overlapping.empty())
     {
-      // A flat cell on a region face: give it to the first region (by
-      // index) that holds its centroid.
-      const double* m = &centroids[3 * c];
+      // A flat cell on a region face or on the bounds: give it to the
+      // first region (by index) that holds its box's centre (SlabCuts
+      // counts it there).
+      const double m[3] = { BoxCentre(b, 0), BoxCentre(b, 1), BoxCentre(b, 2) };
       int first = -1;
       for (int r : binned[(static_cast<size_t>(binOf(m[2], 2)) * g + binOf(m[1], 1)) * g + binOf(m[0], 0)])
       {

@@ -21,7 +21,10 @@
  * pixels it covers over all view directions); with COST_AREA a replicated
  * cell costs each region the fraction of its bounding box inside that
  * region, since a board renders only the clipped part.  Cells are placed by
- * their bounding boxes: a cell is in every region its box overlaps.
+ * their bounding boxes: a cell is in every region its box overlaps with
+ * positive volume, and a flat one that overlaps none (on a region's face
+ * or the bounds) in the region of lowest index that holds its box's
+ * centre.
  *
  * Input: any vtkDataSet (normally the tetrahedra of
  * vtkTetrahedralMeshPreprocessor).  Output: a vtkMultiBlockDataSet of R

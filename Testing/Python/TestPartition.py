@@ -193,9 +193,27 @@ def greedy_covers(lo_ax, hi_ax, x0, x1, R, T):
     return False
 
 
-def check_slab_cuts(label, grid, lo_c, hi_c, costs, Rs, program=False):
+def slab_extents(lo_c, hi_c, gb, axis):
+    """The cells' extents along the axis as the slabs see them: a cell flat
+    across another axis on the bounds' face there meets no slab's interior,
+    and the partition places it whole by its box's centre, a flat cell at
+    that position."""
+    lo_ax, hi_ax = lo_c[:, axis].copy(), hi_c[:, axis].copy()
+    on_bounds = np.zeros(len(lo_ax), dtype=bool)
+    for d in range(3):
+        if d != axis:
+            on_bounds |= (lo_c[:, d] == hi_c[:, d]) & ((lo_c[:, d] == gb[2 * d]) | (lo_c[:, d] == gb[2 * d + 1]))
+    centre = np.where(lo_ax == hi_ax, lo_ax, 0.5 * lo_ax + 0.5 * hi_ax)
+    lo_ax[on_bounds] = hi_ax[on_bounds] = centre[on_bounds]
+    return lo_ax, hi_ax, int(on_bounds.sum())
+
+
+def check_slab_cuts(label, grid, lo_c, hi_c, costs, Rs, program=False, on_bounds=0):
     gb = np.array([lo_c.min(axis=0), hi_c.max(axis=0)]).T.ravel()
     axis = int(np.argmax(gb[1::2] - gb[0::2]))
+    lo_ax, hi_ax, flat_on_bounds = slab_extents(lo_c, hi_c, gb, axis)
+    check(flat_on_bounds == on_bounds, "%s: %d cells flat on the bounds across another axis (want %d)"
+          % (label, flat_on_bounds, on_bounds))
     for model, cost in enumerate(costs):
         for R in Rs:
             p = tetflow.vtkObjectSpacePartitioner()
@@ -208,7 +226,7 @@ def check_slab_cuts(label, grid, lo_c, hi_c, costs, Rs, program=False):
                             for r in range(R - 1)])
             x0, x1 = gb[2 * axis], gb[2 * axis + 1]
             if model == 1:
-                want = slab_cuts(lo_c[:, axis], hi_c[:, axis], cost, x0, x1, R, True)
+                want = slab_cuts(lo_ax, hi_ax, cost, x0, x1, R, True)
                 d = float(np.abs(got - want).max()) / (x1 - x0)
                 # (The sums differ in their rounding only, and cells narrower
                 # than 2^-40 of the axis weigh at their start.)
@@ -217,10 +235,10 @@ def check_slab_cuts(label, grid, lo_c, hi_c, costs, Rs, program=False):
                 continue
             # The regions' own cells, and the count by the rule.
             held = np.array([p.GetOutput().GetBlock(r).GetNumberOfCells() for r in range(R)])
-            counts = placed(lo_c[:, axis], hi_c[:, axis], np.concatenate([[x0], got, [x1]]))
+            counts = placed(lo_ax, hi_ax, np.concatenate([[x0], got, [x1]]))
             T = int(held.max())
-            least = (fewest_by_program(lo_c[:, axis], hi_c[:, axis], x0, x1, R) if program
-                     else T if not greedy_covers(lo_c[:, axis], hi_c[:, axis], x0, x1, R, T - 1) else None)
+            least = (fewest_by_program(lo_ax, hi_ax, x0, x1, R) if program
+                     else T if not greedy_covers(lo_ax, hi_ax, x0, x1, R, T - 1) else None)
             check(bool((np.diff(got) > 0).all()) and (held == counts).all() and least == T,
                   "%s, slabs, cells cost, R=%d: the regions hold the cells the rule places, the largest %d, the "
                   "least R slabs can (%s; max/mean %.3f)" % (label, R, T, "a dynamic program" if program else
@@ -306,3 +324,20 @@ both = np.concatenate([corners, flat_corners.reshape(-1, 3)])
 cells50 = np.arange(200).reshape(50, 4)
 check_slab_cuts("forty random tetrahedra and ten flat", grid_of(both, cells50), both[cells50].min(axis=1),
                 both[cells50].max(axis=1), (np.ones(50),), (2, 3, 5, 8), program=True)
+# Cells flat across another axis on the bounds (points on the faces y = 0,
+# y = 1 and z = 0), long along the cut axis: they meet no slab's interior,
+# so each is placed whole by its box's centre, and counted there.
+base = rng.random((200, 1, 3)) * [10, 0.8, 0.8]
+corners = base + rng.random((200, 4, 3)) * [0.6, 0.2, 0.2]  # (y and z below 1)
+corners[:30] = rng.random((30, 4, 3)) * [10, 1, 1]  # spans of ~5 along x
+corners[:10, :, 1] = 0.0
+corners[10:20, :, 1] = 1.0
+corners[20:30, :, 2] = 0.0
+corners = corners.reshape(-1, 3)
+tetras = np.arange(800).reshape(200, 4)
+check_slab_cuts("200 random tetrahedra, thirty flat on the bounds", grid_of(corners, tetras),
+                corners[tetras].min(axis=1), corners[tetras].max(axis=1),
+                (np.ones(200), quarter_area(corners, tetras)), (2, 5, 13), on_bounds=30)
+check_slab_cuts("forty random tetrahedra, thirty flat on the bounds", grid_of(corners[:160], tetras[:40]),
+                corners[tetras[:40]].min(axis=1), corners[tetras[:40]].max(axis=1), (np.ones(40),), (2, 3, 5),
+                program=True, on_bounds=30)
