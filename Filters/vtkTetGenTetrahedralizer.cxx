@@ -26,7 +26,6 @@
 #include <cstdio>
 #include <iomanip>
 #include <limits>
-#include <map>
 #include <numeric>
 #include <sstream>
 
@@ -51,8 +50,42 @@ namespace
 // applies or the shells cannot be oriented; enclosed: the volume meshed;
 // problem: why the holes and seeds cannot be placed (one on a surface,
 // which TetGen may take for either side), else empty.
-double MeshedCellsAtLeast(vtkPolyData* surface, double maximumVolume, const std::vector<double>& holes,
-  const std::vector<double>& regions, double& enclosed, std::string& problem)
+// A triangulated surface's triangles and each edge's triangles: (low id,
+// high id, triangle) for every side of every triangle, sorted, so that an
+// edge's triangles are consecutive (the closure check counts them, the
+// shells' walk crosses to the other one).
+struct SurfaceEdges
+{
+  std::vector<std::array<vtkIdType, 3>> Triangles;
+  std::vector<std::array<vtkIdType, 3>> Sides;
+
+  explicit SurfaceEdges(vtkPolyData* surface)
+  {
+    const vtkIdType nt = surface->GetNumberOfPolys();
+    this->Triangles.resize(nt);
+    vtkCellArray* polys = surface->GetPolys();
+    polys->InitTraversal();
+    vtkIdType n;
+    const vtkIdType* ids;
+    for (vtkIdType t = 0; polys->GetNextCell(n, ids); ++t)
+    {
+      this->Triangles[t] = { ids[0], ids[1], ids[2] };
+    }
+    this->Sides.reserve(3 * nt);
+    for (vtkIdType t = 0; t < nt; ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const vtkIdType a = this->Triangles[t][k], b = this->Triangles[t][(k + 1) % 3];
+        this->Sides.push_back({ std::min(a, b), std::max(a, b), t });
+      }
+    }
+    std::sort(this->Sides.begin(), this->Sides.end());
+  }
+};
+
+double MeshedCellsAtLeast(vtkPolyData* surface, const SurfaceEdges& edges, double maximumVolume,
+  const std::vector<double>& holes, const std::vector<double>& regions, double& enclosed, std::string& problem)
 {
   enclosed = 0.0;
   problem.clear();
@@ -65,30 +98,10 @@ double MeshedCellsAtLeast(vtkPolyData* surface, double maximumVolume, const std:
   {
     return 0.0;
   }
-  const vtkIdType nt = surface->GetNumberOfPolys();
-  std::vector<std::array<vtkIdType, 3>> tri(nt);
-  {
-    vtkCellArray* polys = surface->GetPolys();
-    polys->InitTraversal();
-    vtkIdType n;
-    const vtkIdType* ids;
-    for (vtkIdType t = 0; polys->GetNextCell(n, ids); ++t)
-    {
-      tri[t] = { ids[0], ids[1], ids[2] };
-    }
-  }
-  // Each edge's two triangles: (low id, high id, triangle) sorted.
-  std::vector<std::array<vtkIdType, 3>> sides;
-  sides.reserve(3 * nt);
-  for (vtkIdType t = 0; t < nt; ++t)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      const vtkIdType a = tri[t][k], b = tri[t][(k + 1) % 3];
-      sides.push_back({ std::min(a, b), std::max(a, b), t });
-    }
-  }
-  std::sort(sides.begin(), sides.end());
+  const std::vector<std::array<vtkIdType, 3>>& tri = edges.Triangles;
+  const std::vector<std::array<vtkIdType, 3>>& sides = edges.Sides;
+  const vtkIdType nt = static_cast<vtkIdType>(tri.size());
+  // (Every edge in two triangles: checked before.)
   auto other = [&](vtkIdType t, vtkIdType a, vtkIdType b) {
     const std::array<vtkIdType, 3> key = { std::min(a, b), std::max(a, b), -1 };
     auto it = std::lower_bound(sides.begin(), sides.end(), key);
@@ -405,24 +418,18 @@ int vtkTetGenTetrahedralizer::RequestData(
   const vtkIdType nf = surface->GetNumberOfPolys();
 
   // Closed and manifold: every edge in exactly two triangles.
-  std::map<std::pair<vtkIdType, vtkIdType>, int> edges;
-  vtkCellArray* polys = surface->GetPolys();
-  polys->InitTraversal();
-  vtkIdType n;
-  const vtkIdType* ids;
-  while (polys->GetNextCell(n, ids))
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      vtkIdType a = ids[k], b = ids[(k + 1) % 3];
-      ++edges[{ std::min(a, b), std::max(a, b) }];
-    }
-  }
+  const SurfaceEdges edges(surface);
   vtkIdType open = 0, nonManifold = 0;
-  for (const auto& e : edges)
+  for (size_t i = 0; i < edges.Sides.size();)
   {
-    open += e.second == 1;
-    nonManifold += e.second > 2;
+    size_t j = i + 1;
+    while (j < edges.Sides.size() && edges.Sides[j][0] == edges.Sides[i][0] && edges.Sides[j][1] == edges.Sides[i][1])
+    {
+      ++j;
+    }
+    open += j - i == 1;
+    nonManifold += j - i > 2;
+    i = j;
   }
   if (open || nonManifold)
   {
@@ -458,7 +465,10 @@ int vtkTetGenTetrahedralizer::RequestData(
   }
   in.numberoffacets = static_cast<int>(nf);
   in.facetlist = new tetgenio::facet[nf];
+  vtkCellArray* polys = surface->GetPolys();
   polys->InitTraversal();
+  vtkIdType n;
+  const vtkIdType* ids;
   for (vtkIdType f = 0; polys->GetNextCell(n, ids); ++f)
   {
     tetgenio::facet& facet = in.facetlist[f];
@@ -512,7 +522,7 @@ int vtkTetGenTetrahedralizer::RequestData(
     double enclosed = 0.0;
     std::string problem;
     const double bound =
-      MeshedCellsAtLeast(surface, this->MaximumVolume, this->Holes, this->Regions, enclosed, problem);
+      MeshedCellsAtLeast(surface, edges, this->MaximumVolume, this->Holes, this->Regions, enclosed, problem);
     if (!problem.empty())
     {
       vtkErrorMacro(<< problem << ".");

@@ -196,6 +196,24 @@ def errors_of(algorithm):
     return said
 
 
+# The closure check's counts: the surface less a triangle has 3 boundary
+# edges; with a triangle twice, its 3 edges are each in 3 triangles.
+doubled = vtk.vtkPolyData()
+doubled.SetPoints(surface.GetPoints())
+polys = vtk.vtkCellArray()
+for c in [0] + list(range(surface.GetNumberOfCells())):
+    surface.GetCellPoints(c, ids)
+    polys.InsertNextCell(ids)
+doubled.SetPolys(polys)
+for label, mesh, want in (("less a triangle", open_surface, "3 boundary edges and 0 edges"),
+                          ("with a triangle twice", doubled, "0 boundary edges and 3 edges")):
+    bad = tetflow.vtkTetGenTetrahedralizer()
+    bad.SetInputData(mesh)
+    said = errors_of(bad)
+    check(any("not closed: " + want + " in more than two triangles" in m for m in said),
+          "TetGen: the surface %s is not closed (%s)" % (label, said))
+
+
 def refusal(algorithm):
     """The volume TetGen's bound check says the regions meshed enclose, or
     None if the algorithm did not refuse its bound."""
