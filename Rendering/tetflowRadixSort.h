@@ -93,6 +93,13 @@ struct KeyBitsRange
   }
 };
 
+/** The order of second keys: by value, NaN after every number (a strict
+ *  weak order, as the stable sort needs; -0 and +0 equal). */
+inline bool SecondBefore(float x, float y)
+{
+  return x < y || (x == x && y != y);
+}
+
 /** The runs of equal keys in a sorted bucket sorted again by second[],
  *  stably, moving index[] (and second[]) with them.  tie[0..ties) lists,
  *  in order, each position whose key equals the one before (so a run of
@@ -114,7 +121,7 @@ inline void SortTiesInBucket(const uint32_t* tie, uint32_t ties, float* second, 
     t = u;
     if (j - i == 2)
     {
-      const bool swap = second[i + 1] < second[i];
+      const bool swap = SecondBefore(second[i + 1], second[i]);
       const int32_t a = index[i], b = index[i + 1];
       const float sa = second[i], sb = second[i + 1];
       index[i] = swap ? b : a;
@@ -131,7 +138,9 @@ inline void SortTiesInBucket(const uint32_t* tie, uint32_t ties, float* second, 
     if (run.size() > 32)
     {
       std::stable_sort(run.begin(), run.end(),
-        [](const std::pair<float, int32_t>& x, const std::pair<float, int32_t>& y) { return x.first < y.first; });
+        [](const std::pair<float, int32_t>& x, const std::pair<float, int32_t>& y) {
+          return SecondBefore(x.first, y.first);
+        });
     }
     else
     {
@@ -139,7 +148,7 @@ inline void SortTiesInBucket(const uint32_t* tie, uint32_t ties, float* second, 
       {
         const std::pair<float, int32_t> v = run[x];
         size_t y = x;
-        for (; y > 0 && v.first < run[y - 1].first; --y)
+        for (; y > 0 && SecondBefore(v.first, run[y - 1].first); --y)
         {
           run[y] = run[y - 1];
         }
@@ -418,7 +427,7 @@ inline void RadixSortTop22(const std::vector<float>& keys, std::vector<int32_t>&
  *  stably.  With coarse, by the keys' top 22 bits only (keys within about
  *  1e-4 of each other keep their index order).  With second (not coarse),
  *  each run of equal keys but NaN's is ordered by second[i], stably
- *  (second[i] must not be NaN, which has no order).
+ *  (NaN after every number, as SecondBefore says).
  *  given, if the caller found it while making the keys, holds the keys'
  *  range (or a wider one); it saves a read of them. */
 inline void RadixSortByKey(const std::vector<float>& keys, std::vector<int32_t>& order, RadixSortScratch& scratch,

@@ -9,7 +9,8 @@
 // differ), and special values; every case in both modes, twice over with
 // one scratch (the buffers are reused).  And, in full mode, the same with
 // a second key, which must order each run of equal keys but NaN's (the
-// circumscribing-sphere sort's rounding residuals): buckets of a few keys
+// circumscribing-sphere sort's rounding residuals; NaN after every number):
+// buckets of a few keys
 // (insertion), of hundreds (passes of 7 bits) and of thousands (of 11),
 // and buckets split first (over 32768 keys); also with the keys' range
 // given, exact or wider.
@@ -47,7 +48,8 @@ std::vector<int32_t> Reference(const std::vector<float>& keys, bool coarse)
   return order;
 }
 
-// With a second key: runs of equal keys (but NaN's) by it, then by index.
+// With a second key: runs of equal keys (but NaN's) by it (NaN after every
+// number), then by index.
 std::vector<int32_t> Reference(const std::vector<float>& keys, const std::vector<float>& second)
 {
   std::vector<int32_t> order(keys.size());
@@ -55,7 +57,10 @@ std::vector<int32_t> Reference(const std::vector<float>& keys, const std::vector
   std::stable_sort(order.begin(), order.end(), [&](int32_t a, int32_t b) {
     const uint32_t ka = OrderedBits(keys[a]), kb = OrderedBits(keys[b]);
     const bool nan = ka == 0xFFFFFFFFu;
-    return ka != kb ? ka < kb : (!nan && second[a] < second[b]);
+    // (Second keys by value, every NaN after every number.)
+    const auto sa = std::make_pair(second[a] != second[a], second[a] != second[a] ? 0.0f : second[a]);
+    const auto sb = std::make_pair(second[b] != second[b], second[b] != second[b] ? 0.0f : second[b]);
+    return ka != kb ? ka < kb : (!nan && sa < sb);
   });
   return order;
 }
@@ -168,7 +173,7 @@ int main()
   }
   // Ties by the second key where runs are short (pairs), long (over 32)
   // or rare (most blocks of 16 neighbours without one), NaN's run left in
-  // index order.
+  // index order; second keys NaN too (of either sign), after the numbers.
   for (size_t n : { size_t(3), size_t(70000), size_t(200003) })
   {
     // (0.01: ties rare, most blocks of 16 neighbours without one.)
@@ -180,7 +185,9 @@ int main()
         // About `spread` keys a value; the secondary in few values too, so
         // that it ties as well.
         keys[i] = static_cast<float>(random() % (static_cast<long>(n / spread) + 1));
-        secondary[i] = static_cast<float>(random() % 5) * 0.25f;
+        const long v = random() % 6;  // (a NaN of either sign among them)
+        secondary[i] = v < 5 ? static_cast<float>(v) * 0.25f
+                             : std::copysign(std::numeric_limits<float>::quiet_NaN(), (random() & 1) ? 1.0f : -1.0f);
         if (random() % 97 == 0)
         {
           keys[i] = std::numeric_limits<float>::quiet_NaN();
