@@ -386,6 +386,12 @@ int vtkTetGenTetrahedralizer::RequestData(
     vtkErrorMacro("MaximumVolume must be 0 (no bound) or positive, not " << this->MaximumVolume << ".");
     return 0;
   }
+  if (this->MaximumSteinerPoints < 0)
+  {
+    vtkErrorMacro("MaximumSteinerPoints must be 0 (what memory holds) or positive, not "
+      << this->MaximumSteinerPoints << ".");
+    return 0;
+  }
   for (size_t h = 0; h < this->Holes.size(); ++h)
   {
     if (!std::isfinite(this->Holes[h]))
@@ -561,6 +567,21 @@ int vtkTetGenTetrahedralizer::RequestData(
   {
     switches << "Y";
   }
+  // The points TetGen may add: what memory holds (as the bound above, at
+  // ~7 cells a point), the user's limit, and few enough that the cells
+  // stay below 2^31.
+  double steiner = static_cast<double>(std::numeric_limits<int>::max() / 8);
+  const double available = tetflow::AvailableMemory();
+  if (available > 0.0)
+  {
+    steiner = std::min(steiner, std::floor(0.8 * available / (300.0 * 7.0)));
+  }
+  if (this->MaximumSteinerPoints > 0)
+  {
+    steiner = std::min(steiner, static_cast<double>(this->MaximumSteinerPoints));
+  }
+  const int steinerLimit = std::max(1, static_cast<int>(steiner));
+  switches << "S" << steinerLimit;
   std::string options = switches.str();
   try
   {
@@ -578,6 +599,15 @@ int vtkTetGenTetrahedralizer::RequestData(
   if (out.numberoftetrahedra == 0)
   {
     vtkErrorMacro("TetGen produced no tetrahedra.");
+    return 0;
+  }
+  if (out.numberofpoints - in.numberofpoints >= steinerLimit)
+  {
+    vtkErrorMacro("TetGen reached its limit of " << steinerLimit << " added points ("
+      << (this->MaximumSteinerPoints > 0 && steinerLimit == this->MaximumSteinerPoints
+             ? "MaximumSteinerPoints"
+             : "what the memory available holds")
+      << ") before the volume and quality bounds were met.");
     return 0;
   }
 
@@ -726,5 +756,6 @@ void vtkTetGenTetrahedralizer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumVolume: " << this->MaximumVolume << "\n";
   os << indent << "RadiusEdgeRatio: " << this->RadiusEdgeRatio << "\n";
   os << indent << "PreserveSurface: " << this->PreserveSurface << "\n";
+  os << indent << "MaximumSteinerPoints: " << this->MaximumSteinerPoints << "\n";
   os << indent << "Holes: " << this->Holes.size() / 3 << ", Regions: " << this->Regions.size() / 5 << "\n";
 }

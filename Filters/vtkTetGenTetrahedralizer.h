@@ -7,7 +7,8 @@
  * surfaces (polygons are triangulated first).  Output: a vtkUnstructuredGrid
  * of positively oriented VTK_TETRA cells.  Options as TetGen users know
  * them: MaximumVolume ('a'), RadiusEdgeRatio ('q'), PreserveSurface ('Y':
- * no Steiner points on the boundary), holes and regions (points inside
+ * no Steiner points on the boundary), MaximumSteinerPoints ('S', by
+ * default what memory holds), holes and regions (points inside
  * them; a region carries an attribute, output as the cell array
  * "RegionAttribute", and may set its own maximum volume).  Point data of the
  * input (numeric arrays) is carried to the new points: extended linearly
@@ -58,6 +59,18 @@ public:
   vtkBooleanMacro(PreserveSurface, bool);
   ///@}
 
+  ///@{
+  /** The most points TetGen may add (its 'S'); 0 (default): as many as the
+   *  memory available holds (at about 7 tetrahedra a point and 300 bytes a
+   *  tetrahedron).  A mesh that reaches the limit before its bounds are met
+   *  is an error and an empty output, not a coarser mesh.  This bounds the
+   *  memory where the bound on the cells cannot (PreserveSurface) and where
+   *  the quality refinement adds more than that bound counts.  Negative: an
+   *  error. */
+  vtkSetMacro(MaximumSteinerPoints, vtkIdType);
+  vtkGetMacro(MaximumSteinerPoints, vtkIdType);
+  ///@}
+
   /** A hole: a point inside a closed surface whose inside is not meshed. */
   void AddHole(double x, double y, double z);
   /** A region: a point inside it, its attribute, and its maximum volume (<= 0: none). */
@@ -74,6 +87,7 @@ protected:
   double MaximumVolume = 0.0;
   double RadiusEdgeRatio = 2.0;
   bool PreserveSurface = false;
+  vtkIdType MaximumSteinerPoints = 0;
   std::vector<double> Holes;    // 3 each
   std::vector<double> Regions;  // 5 each: x, y, z, attribute, max volume
 

@@ -309,6 +309,28 @@ t.Update()
 check(0 < t.GetOutput().GetNumberOfCells() < 100,
       "TetGen: a 10 x 10 x 0.05 box with PreserveSurface and a bound of 1e-12 is meshed (%d cells)"
       % t.GetOutput().GetNumberOfCells())
+# The points TetGen may add are limited (by default by the memory
+# available): a mesh that reaches the limit is an error and an empty
+# output, with PreserveSurface (whose interior a bound still refines: 1e-6
+# makes 5.5 M cells of this ball) and without; below it, a mesh.
+for preserve, bound in ((True, 1e-5), (False, 1e-4)):
+    t = tetgen(balls(1.0), bound)
+    t.SetPreserveSurface(preserve)
+    t.SetMaximumSteinerPoints(300)
+    said = errors_of(t)
+    check(any("reached its limit of 300 added points (MaximumSteinerPoints)" in m for m in said) and
+          t.GetOutput().GetNumberOfCells() == 0,
+          "TetGen: %s, a bound of %g and at most 300 added points: an error, no cells (%s)"
+          % ("PreserveSurface" if preserve else "the surface refined", bound,
+             said[0].strip().split("): ")[-1] if said else None))
+t = tetgen(balls(1.0), 1e-2)
+t.SetMaximumSteinerPoints(100000)
+t.Update()
+check(100 < t.GetOutput().GetNumberOfPoints() - balls(1.0).GetNumberOfPoints() < 100000,
+      "TetGen: ... a bound of 1e-2 meshes within 100000 added points (%d)"
+      % (t.GetOutput().GetNumberOfPoints() - balls(1.0).GetNumberOfPoints()))
+t.SetMaximumSteinerPoints(-1)
+check(fails(t), "TetGen: a negative MaximumSteinerPoints is an error")
 # Half the triangles of a ball reversed: oriented by the walk over its edges.
 half = vtk.vtkPolyData()
 half.DeepCopy(balls(1.0))
