@@ -256,10 +256,12 @@ struct Partition
       std::sort(flat.begin(), flat.end());
       return FewestCellCuts(starts, ends, flat, x0, x1, R);
     }
+    // (A cell flat on the bounds ends where it weighs, at its centre.)
     std::vector<double> ends(n);
     for (size_t c = 0; c < n; ++c)
     {
-      ends[c] = boxes[6 * c + 2 * axis + 1];
+      const double* b = &boxes[6 * c];
+      ends[c] = FlatOnBounds(b, bounds, axis) ? BoxCentre(b, axis) : b[2 * axis + 1];
     }
     std::sort(ends.begin(), ends.end());
     auto endingAtOrBelow = [&](double x) {

@@ -33,23 +33,6 @@ vtkStandardNewMacro(vtkTetGenTetrahedralizer);
 
 namespace
 {
-// A lower bound on the tetrahedra TetGen makes inside a closed 2-manifold
-// surface that does not intersect itself (both checked before): each
-// region it meshes, over the smallest volume bound there (the global one,
-// or its region's), summed; a region without a bound counts none.
-//   The surface's edge-connected shells are oriented each by a walk across
-// its edges; a shell's volume is its triangles' signed volumes about its
-// first point (precise far from the origin).  A point is inside a shell
-// where its winding number (the solid angles of the shell's triangles, van
-// Oosterom and Strackee's formula, over 4 pi) is +-1, outside where it is
-// 0 (on a triangle it is either, by the sign of a zero: a point there is
-// found by its distance to the triangle).  Shells cannot cross, so they nest: the regions
-// TetGen meshes are each shell's inside less its children's, the region of
-// a point is that of the smallest shell around it, and a hole empties its
-// region.  The quality bound only adds cells.  Returns 0 where no bound
-// applies or the shells cannot be oriented; enclosed: the volume meshed;
-// problem: why the holes and seeds cannot be placed (one on a surface,
-// which TetGen may take for either side), else empty.
 // A triangulated surface's triangles and each edge's triangles: (low id,
 // high id, triangle) for every side of every triangle, sorted, so that an
 // edge's triangles are consecutive (the closure check counts them, the
@@ -84,6 +67,24 @@ struct SurfaceEdges
   }
 };
 
+// A lower bound on the tetrahedra TetGen makes inside a closed 2-manifold
+// surface that does not intersect itself (both checked before): each
+// region it meshes, over the smallest volume bound there (the global one,
+// or its region's), summed; a region without a bound counts none.
+//   The surface's edge-connected shells are oriented each by a walk across
+// its edges; a shell's volume is its triangles' signed volumes about its
+// first point (precise far from the origin).  A point is inside a shell
+// where its winding number (the solid angles of the shell's triangles, van
+// Oosterom and Strackee's formula, over 4 pi) is +-1, outside where it is
+// 0 (on a triangle it is either, by the sign of a zero: a point there is
+// found by its distance to the triangle).  Shells cannot cross, so they nest: the regions
+// TetGen meshes are each shell's inside less its children's, the region of
+// a point is that of the smallest shell around it, and a hole empties its
+// region.  The quality bound only adds cells.  Returns 0 where no bound
+// applies or the shells cannot be oriented; enclosed: the volume meshed;
+// problem: why the holes and seeds cannot be placed (one on a surface,
+// which TetGen may take for either side), else empty.
+// edges: the surface's (SurfaceEdges).
 double MeshedCellsAtLeast(vtkPolyData* surface, const SurfaceEdges& edges, double maximumVolume,
   const std::vector<double>& holes, const std::vector<double>& regions, double& enclosed, std::string& problem)
 {

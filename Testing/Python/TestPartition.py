@@ -341,3 +341,11 @@ check_slab_cuts("200 random tetrahedra, thirty flat on the bounds", grid_of(corn
 check_slab_cuts("forty random tetrahedra, thirty flat on the bounds", grid_of(corners[:160], tetras[:40]),
                 corners[tetras[:40]].min(axis=1), corners[tetras[:40]].max(axis=1), (np.ones(40),), (2, 3, 5),
                 program=True, on_bounds=30)
+# ... and one alone beside a small tetrahedron: by area, once the cuts pass
+# its centre nothing is left, and the rest of the axis is split evenly (the
+# cell "ended" at its box's end before, and the later cuts piled up just
+# above the first).
+pair = np.array([(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1), (0, 0, 0), (10, 0, 0), (0, 0, 1), (5, 0, 0.5)], float)
+cells2 = np.arange(8).reshape(2, 4)
+check_slab_cuts("a tetrahedron and one flat on the bounds", grid_of(pair, cells2), pair[cells2].min(axis=1),
+                pair[cells2].max(axis=1), (np.ones(2), quarter_area(pair, cells2)), (2, 3, 4, 8), on_bounds=1)
