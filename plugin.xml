@@ -214,6 +214,11 @@
                          default_values="0">
         <BooleanDomain name="bool"/>
       </IntVectorProperty>
+      <IntVectorProperty name="MaximumSteinerPoints" command="SetMaximumSteinerPoints" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>The most points TetGen may add; 0 for what memory holds. A mesh that reaches the limit before its bounds are met is an error.</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="TetFlow"/>
       </Hints>

@@ -22,6 +22,10 @@ sphere = Sphere(ThetaResolution=24, PhiResolution=24)
 tets = pvs.TetFlowTetGen(Input=Triangulate(Input=sphere), MaximumVolume=0.001)
 mesh = servermanager.Fetch(tets)
 check(mesh.GetNumberOfCells() > 200, "TetFlowTetGen meshed the sphere (%d tetrahedra)" % mesh.GetNumberOfCells())
+tets.MaximumSteinerPoints = 10
+check(servermanager.Fetch(tets).GetNumberOfCells() == 0,
+      "TetFlowTetGen: with MaximumSteinerPoints 10 the bound cannot be met: no tetrahedra (an error)")
+tets.MaximumSteinerPoints = 0
 delaunay = pvs.TetFlowCGALDelaunay(Input=sphere)
 dmesh = servermanager.Fetch(delaunay)
 check(dmesh.GetNumberOfCells() > 100, "TetFlowCGALDelaunay (%d tetrahedra)" % dmesh.GetNumberOfCells())
