@@ -58,6 +58,30 @@ with tempfile.TemporaryDirectory() as tmp:
     bad("garbage .vtk", "render", write("garbage.vtk", "# vtk DataFile Version 3.0\nbad\nASCII\nDATASET NOPE\n"), "-o", out)
     bad("binary garbage .vtu", "render", write("bin.vtu", bytes(range(256)) * 64, "wb"), "-o", out)
     bad("unknown extension", "render", write("mesh.xyzw", "1 2 3"), "-o", out)
+    # Files that crash VTK's readers or make them allocate without end are
+    # read in a child process: an error, not a crash of the command.
+    head = "# vtk DataFile Version 3.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 5 float\n" \
+        "0 0 0 1 0 0 0 1 0 0 0 1 1 1 1\n"
+    bad("a legacy file whose CELLS size is wrong (VTK's reader aborts)", "render",
+        write("cellsize.vtk", head + "CELLS 2 10\n4 0 1 2 3\n9 1 2 3 4\nCELL_TYPES 2\n10\n10\n"), "-o", out,
+        says="the reader failed")
+    bad("a legacy 5.1 file whose offsets run past its connectivity", "render",
+        write("offsets.vtk", "# vtk DataFile Version 5.1\nt\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+              "POINTS 5 float\n0 0 0 1 0 0 0 1 0 0 0 1 1 1 1\nCELLS 3 4\nOFFSETS vtktypeint64\n0 4 8\n"
+              "CONNECTIVITY vtktypeint64\n0 1 2 3\nCELL_TYPES 2\n10\n10\nPOINT_DATA 5\nSCALARS s float 1\n"
+              "LOOKUP_TABLE default\n0 1 2 3 4\n"), "-o", out, says="corrupt cells")
+    bad("a truncated legacy file (its scalars cut off)", "render",
+        write("cut.vtk", head + "CELLS 2 10\n4 0 1 2 3\n4 1 2 3 4\nCELL_TYPES 2\n10\n10\nPOINT_DATA 5\n"
+              "SCALARS s float 1\nLOOKUP_TABLE default\n0 1\n"), "-o", out, says="truncated or corrupt")
+    bad("a .vtu declaring 10^10 points", "render",
+        write("huge.vtu", '<VTKFile type="UnstructuredGrid" version="0.1"><UnstructuredGrid>'
+              '<Piece NumberOfPoints="10000000000" NumberOfCells="1"><Points><DataArray type="Float32" '
+              'NumberOfComponents="3" format="ascii">0 0 0</DataArray></Points></Piece></UnstructuredGrid>'
+              '</VTKFile>'), "-o", out)
+    fifo = os.path.join(tmp, "pipe.off")
+    os.mkfifo(fifo)
+    bad("a FIFO as the input", "render", fifo, "-o", out, says="not a regular file")
+    os.unlink(fifo)
     bad("unknown array", "render", "demo", "-o", out, "--array", "NoSuchArray")
     bad("zero size", "render", "demo", "-o", out, "--size", "0x0")
     bad("negative size", "render", "demo", "-o", out, "--size", "-5x10")
@@ -70,6 +94,33 @@ with tempfile.TemporaryDirectory() as tmp:
     bad("unknown colour map", "render", "demo", "-o", out, "--colormap", "NoSuchMap")
     bad("bad colour map file", "render", "demo", "-o", out, "--colormap", write("map.json", "{\"RGBPoints\": [1, 2]}"))
     bad("output in a missing directory", "render", "demo", "-o", os.path.join(tmp, "no", "dir.png"))
+    bad("a colour map's ColorSpace not a name", "render", "demo", "-o", out, "--colormap",
+        write("space.json", json.dumps({"ColorSpace": ["x"], "RGBPoints": [0, 0, 0, 0, 1, 1, 1, 1]})),
+        says="ColorSpace must be a name")
+    bad("a colour map nested 100000 deep", "render", "demo", "-o", out, "--colormap",
+        write("deep.json", "[" * 100000 + "]" * 100000), says="not a ParaView colour-map JSON file")
+    bad("the report over the colour map", "render", "demo", "-o", out, "--colormap",
+        write("cmap.json", json.dumps({"RGBPoints": [0, 0, 0, 0, 1, 1, 1, 1]})), "--report",
+        os.path.join(tmp, "cmap.json"), says="is also an input")
+    write("one.node", "4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n")
+    write("one.ele", "1 4 0\n0 0 1 2 3\n")
+    bad("the image over the TetGen mesh's .ele", "render", os.path.join(tmp, "one.node"), "-o",
+        os.path.join(tmp, "one.ele"), says="is also an input")
+    bad("estimate with 10^400 tetrahedra", "estimate", "--boards", "4", "--tets", "1" + "0" * 400,
+        says="--tets must be at most")
+    bad("estimate with 1e-320 triangles a tetrahedron", "estimate", "--boards", "4", "--triangles-per-tet",
+        "1e-320", "--json", says="--triangles-per-tet")
+    if hasattr(os, "geteuid") and os.geteuid() == 0:
+        # A device as the output (a full one): VTK's writer deleted the
+        # file it failed to write; the device is now written through a copy.
+        full = os.path.join(tmp, "full")
+        os.mknod(full, 0o666 | stat.S_IFCHR, os.makedev(1, 7))
+        bad("a full device as the output", "render", "demo", "-o", full, "--size", "32x32",
+            says="No space left on device")
+        check(os.path.exists(full) and stat.S_ISCHR(os.stat(full).st_mode), "... and the device is still there")
+        bad("a full device as the report", "render", "demo", "-o", out, "--size", "32x32", "--report", full,
+            says=full + ": cannot be written")
+        os.unlink(full)
     bad("PLOT3D without --q", "render", os.path.join(DATA, "plot3d", "bluntfinxyz.bin"), "-o", out)
     bad("--q with a file that is not PLOT3D", "render", os.path.join(DATA, "spx", "spx.off"), "-o", out,
         "--q", os.path.join(DATA, "plot3d", "bluntfinq.bin"), says="--q")

@@ -8,7 +8,8 @@ set(tetflow_python_files
   io.py
   scene.py
   bench.py
-  estimate.py)
+  estimate.py
+  isolated_read.py)
 foreach (file IN LISTS tetflow_python_files)
   configure_file("tetflow/${file}"
     "${CMAKE_BINARY_DIR}/${tetflow_python_destination}/tetflow/${file}" COPYONLY)

@@ -109,7 +109,7 @@ def load_input(args, progress):
         if not MIN_SCALE <= args.demo_scale <= MAX_SCALE:
             raise TetFlowError("--demo-scale must be between %g and %g, not %g" % (MIN_SCALE, MAX_SCALE, args.demo_scale))
         return make_demo(args.demo_scale, watch=lambda mesher: progress.watch(mesher, "meshing"))
-    return read_dataset(args.input, q=args.q, progress=progress)
+    return read_dataset(args.input, q=args.q, progress=progress, isolated=True)
 
 
 def select_array(data, name):
@@ -337,7 +337,11 @@ def write_json(path, data):
 def check_render_arguments(args):
     """The render command's outputs and unit distance, checked before any work."""
     outputs = [args.output] + [x for x in (args.report, args.layers, args.timeline) if x]
-    check_outputs(outputs, [args.input if args.input != "demo" else None, args.q])
+    inputs = [args.input if args.input != "demo" else None, args.q, args.colormap]
+    if args.input and os.path.splitext(args.input)[1].lower() in (".node", ".ele"):
+        # (A TetGen mesh is read from both files.)
+        inputs.append(os.path.splitext(args.input)[0] + (".ele" if args.input.lower().endswith(".node") else ".node"))
+    check_outputs(outputs, inputs)
     if args.unit_distance is not None and not args.unit_distance > 0:
         raise TetFlowError("--unit-distance must be positive, not %g" % args.unit_distance)
 

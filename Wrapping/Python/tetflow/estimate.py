@@ -35,13 +35,22 @@ PIXELFLOW = {
 }
 
 
+# The estimate's bounds: boards, pixels a side (TetFlow's images), tetrahedra.
+MAX_BOARDS, MAX_SIDE, MAX_TETS = 100000, 32767, 10 ** 15
+
+
 def pixelflow_estimate(boards, width, height, tets=None, triangles_per_tet=None, p=PIXELFLOW):
-    if boards < 1 or boards > 100000:
-        raise TetFlowError("--boards must be between 1 and 100000, not %d" % boards)
+    if boards < 1 or boards > MAX_BOARDS:
+        raise TetFlowError("--boards must be between 1 and %d, not %d" % (MAX_BOARDS, boards))
+    if not (1 <= width <= MAX_SIDE and 1 <= height <= MAX_SIDE):
+        raise TetFlowError("the image must be 1 to %d pixels a side, not %dx%d" % (MAX_SIDE, width, height))
+    if tets is not None and tets > MAX_TETS:
+        raise TetFlowError("--tets must be at most %g, not %d" % (MAX_TETS, tets))
     from_classes = sum(p["class_percent"][c] * p["triangles_of_class"][c] for c in range(1, 5)) / 100.0
     t = triangles_per_tet if triangles_per_tet is not None else from_classes
-    if not (t > 0):
-        raise TetFlowError("--triangles-per-tet must be positive, not %s" % t)
+    # (Outside these a rate overflows to inf, which JSON cannot hold.)
+    if not (1e-6 <= t <= 1e6):
+        raise TetFlowError("--triangles-per-tet must be between 1e-06 and 1e+06, not %s" % t)
     layer = width * height * p["bytes_per_pixel"] / p["link_bytes_per_s"]
     composite = boards * layer
     per_board = p["triangles_per_s_per_board"] / p["alpha_compositing_slowdown"] / t
@@ -98,10 +107,12 @@ def from_report(path, triangles_per_tet=None, p=PIXELFLOW):
             raise ValueError("board_tetrahedra must be a non-empty list of counts, not all zero")
         if not (isinstance(size, list) and len(size) == 2 and all(type(x) is int and x > 0 for x in size)):
             raise ValueError("size must be two positive integers")
+        if len(tets) > MAX_BOARDS or max(tets) > MAX_TETS or max(size) > MAX_SIDE:
+            raise ValueError("at most %d boards of %g tetrahedra and %d pixels a side" % (MAX_BOARDS, MAX_TETS, MAX_SIDE))
         if isinstance(t, bool) or not isinstance(t, (int, float)) or not math.isfinite(t) or t <= 0:
             raise ValueError("triangles_per_tet must be a positive number")
         width, height = size
-    except (OSError, ValueError, KeyError, TypeError) as e:
+    except (OSError, ValueError, KeyError, TypeError, RecursionError) as e:
         raise TetFlowError("%s: not a tetflow render report (%s)" % (path, e))
     est = pixelflow_estimate(len(tets), width, height, None, t, p)
     slowest = max(tets) / est["tets_per_s_per_board"]

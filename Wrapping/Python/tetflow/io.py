@@ -3,6 +3,7 @@
 import contextlib
 import os
 import re
+import shutil
 import stat
 import sys
 import tempfile
@@ -80,20 +81,26 @@ def _merge_blocks(data, what):
     raise TetFlowError("%s: unsupported data type %s" % (what, data.GetClassName()))
 
 
-def read_dataset(path, q=None, progress=None):
+def read_dataset(path, q=None, progress=None, isolated=False):
     """Returns a vtkDataSet read from path, choosing the reader by extension.
 
     .vtu (XML unstructured grid), .vtk (legacy), .ex2/.exo/.e (Exodus II),
     PLOT3D (.bin/.xyz/.x/.p3d, with q naming the solution file), .off (the
-    ZSweep/HAVS tetrahedral format), .node/.ele (TetGen).
+    ZSweep/HAVS tetrahedral format), .node/.ele (TetGen).  With isolated
+    (the command), in a child process (tetflow.isolated_read): a reader's
+    crash or runaway allocation on a corrupt file is then an error.
     """
     import tetflow
     if not os.path.exists(path):
         raise TetFlowError("%s: no such file" % path)
     if os.path.isdir(path):
         raise TetFlowError("%s: is a directory" % path)
+    if not stat.S_ISREG(os.stat(path).st_mode):
+        raise TetFlowError("%s: not a regular file" % path)
     if os.path.getsize(path) == 0:
         raise TetFlowError("%s: the file is empty" % path)
+    if isolated:
+        return _read_in_child(path, q)
     ext = os.path.splitext(path)[1].lower()
     plot3d = (".bin", ".xyz", ".x", ".p3d", ".q")
     if q is not None and ext not in plot3d:
@@ -166,6 +173,41 @@ def read_dataset(path, q=None, progress=None):
     return data
 
 
+def _read_in_child(path, q):
+    """read_dataset in a child process, under an address-space limit of
+    most of the memory available (see tetflow.isolated_read)."""
+    import subprocess
+    from vtkmodules.vtkIOXML import vtkXMLGenericDataObjectReader
+    limit = 0
+    try:
+        with open("/proc/meminfo") as f:
+            available = [int(line.split()[1]) * 1024 for line in f if line.startswith("MemAvailable:")]
+        # (Above what the interpreter and VTK's libraries map at start.)
+        limit = int(0.85 * available[0]) + (2 << 30) if available else 0
+    except OSError:
+        pass
+    with tempfile.TemporaryDirectory(prefix="tetflow-read-") as tmp:
+        out = os.path.join(tmp, "input.vtkxml")
+        child = subprocess.run([sys.executable, "-m", "tetflow.isolated_read", path, q or "", out, str(limit)],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, errors="replace")
+        if child.returncode == 3:
+            raise TetFlowError(child.stdout.strip() or "%s: could not be read" % path)
+        if child.returncode != 0 or not os.path.exists(out):
+            how = ("killed by signal %d" % -child.returncode if child.returncode < 0
+                   else "exit status %d" % child.returncode)
+            raise TetFlowError("%s: the reader failed (%s): the file is corrupt, or not what its extension says"
+                               % (path, how))
+        reader = vtkXMLGenericDataObjectReader()
+        reader.SetFileName(out)
+        run(reader, path, "could not be read back")
+        data = reader.GetOutputDataObject(0)
+        if not isinstance(data, vtkDataSet):
+            raise TetFlowError("%s: could not be read back" % path)
+        copy = data.NewInstance()
+        copy.ShallowCopy(data)
+        return copy
+
+
 @contextlib.contextmanager
 def quiet_stderr():
     """The process's stderr (file descriptor 2, where C libraries such as
@@ -203,24 +245,29 @@ class OutputFiles:
     temporary name beside it (temporary(path)) and renamed into place when
     the block ends without an error, one after another; an error removes
     them all, so that a failure leaves no output, and none half-written.
-    (A device or FIFO named as an output is written directly.)"""
+    (A device or FIFO named as an output gets the temporary file's bytes
+    copied into it: renamed over, it would be replaced, and VTK's writers
+    delete the file they fail to write, which as root removed /dev/full.)"""
 
     def __init__(self):
         self._pending = []
+        self._copied = []
 
     def __enter__(self):
         return self
 
     def temporary(self, path):
-        # An existing file that is not a regular one (/dev/null, a FIFO, a
-        # terminal) is written in place: renamed over, it would be replaced.
         if os.path.exists(path) and not stat.S_ISREG(os.stat(path).st_mode):
-            return path
+            fd, tmp = tempfile.mkstemp(prefix="tetflow-", suffix=os.path.splitext(path)[1])
+            os.close(fd)
+            self._copied.append((tmp, path))
+            return tmp
         tmp = atomic_output(path)
         self._pending.append((tmp, path))
         return tmp
 
     def __exit__(self, kind, value, traceback):
+        failed = None  # the device being written
         try:
             if kind is None:
                 # On disk before the renames, so that a crash after them
@@ -231,17 +278,27 @@ class OutputFiles:
                         os.fsync(fd)
                     finally:
                         os.close(fd)
+                # (The devices first: a device that refuses its bytes
+                # then leaves no file renamed into place.)
+                for tmp, path in self._copied:
+                    failed = path
+                    with open(tmp, "rb") as source, open(path, "wb") as sink:
+                        shutil.copyfileobj(source, sink)
                 for tmp, path in self._pending:
                     os.replace(tmp, path)
         except OSError as error:
             value = error
+            if not error.filename:
+                error.filename = failed
         finally:
-            for tmp, _ in self._pending:
+            for tmp, _ in self._pending + self._copied:
                 if os.path.exists(tmp):
                     os.unlink(tmp)
         if isinstance(value, OSError):
-            # (A write's failure names the output, not its temporary file.)
-            name = dict(self._pending).get(value.filename, value.filename)
+            # (A write's failure names the output, not its temporary file;
+            # one without a file name, the outputs.)
+            names = dict(self._pending + self._copied)
+            name = names.get(value.filename, value.filename) or ", ".join(names.values())
             raise TetFlowError("%s: cannot be written: %s" % (name, value.strerror or value)) from value
         return False
 

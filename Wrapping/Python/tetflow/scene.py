@@ -56,7 +56,7 @@ def _load_colormap(spec):
     try:
         with open(spec) as f:
             data = json.load(f)
-    except (OSError, ValueError) as e:
+    except (OSError, ValueError, RecursionError) as e:
         raise TetFlowError("%s: not a ParaView colour-map JSON file (%s)" % (spec, e))
     if isinstance(data, list):
         data = data[0] if data else {}
@@ -69,7 +69,10 @@ def _load_colormap(spec):
         raise TetFlowError("%s: RGBPoints must be numbers" % spec)
     if not all(math.isfinite(v) for v in points):
         raise TetFlowError("%s: RGBPoints must be finite" % spec)
-    return {"ColorSpace": data.get("ColorSpace", "RGB"), "RGBPoints": points}, False
+    space = data.get("ColorSpace", "RGB")
+    if not isinstance(space, str):
+        raise TetFlowError("%s: ColorSpace must be a name (%s), not %s" % (spec, ", ".join(_SPACES), json.dumps(space)))
+    return {"ColorSpace": space, "RGBPoints": points}, False
 
 
 def diagonal(bounds):
@@ -87,6 +90,8 @@ def default_property(tets):
     colour map and opacity over the scalars' range, unit distance a tenth of
     the bounds' diagonal."""
     arr = tets.GetPointData().GetScalars() or tets.GetCellData().GetScalars()
+    if arr is None:
+        raise TetFlowError("no scalars to map (a Delaunay tetrahedralization keeps the points' data only)")
     return make_property(arr.GetRange(), None, None, diagonal(tets.GetBounds()) * UNIT_FRACTION)
 
 
