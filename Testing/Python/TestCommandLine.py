@@ -110,6 +110,11 @@ with tempfile.TemporaryDirectory() as tmp:
         says="--tets must be at most")
     bad("estimate with 1e-320 triangles a tetrahedron", "estimate", "--boards", "4", "--triangles-per-tet",
         "1e-320", "--json", says="--triangles-per-tet")
+    bad("/dev/zero as the colour map (endless)", "render", "demo", "-o", out, "--colormap", "/dev/zero",
+        says="not a regular file")
+    bad("/dev/zero as the report to estimate from", "estimate", "--from-report", "/dev/zero", says="not a regular file")
+    bad("a timeline of 300 boards", "render", os.path.join(DATA, "spx", "spx.off"), "-o", out, "--size", "32x32", "--renderers", "300", "--timeline",
+        os.path.join(tmp, "t.png"), says="--timeline draws at most 256 boards")
     if hasattr(os, "geteuid") and os.geteuid() == 0:
         # A device as the output (a full one): VTK's writer deleted the
         # file it failed to write; the device is now written through a copy.

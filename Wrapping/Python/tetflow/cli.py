@@ -294,6 +294,11 @@ def write_layers(path, f, half=False, shown=None):
         raise TetFlowError("%s: could not be written" % shown)
 
 
+# A timeline chart's rows (a board each, 0.3 inch: matplotlib refuses
+# images over 2^16 pixels a side, and thousands of rows take minutes).
+MAX_TIMELINE_BOARDS = 256
+
+
 def write_timeline(path, f):
     """The boards' timeline (render, send, receive, composite) as a chart."""
     import matplotlib
@@ -344,6 +349,9 @@ def check_render_arguments(args):
     check_outputs(outputs, inputs)
     if args.unit_distance is not None and not args.unit_distance > 0:
         raise TetFlowError("--unit-distance must be positive, not %g" % args.unit_distance)
+    if args.timeline and args.renderers > MAX_TIMELINE_BOARDS:
+        raise TetFlowError("--timeline draws at most %d boards, not %d (the report's timeline holds them all)"
+                           % (MAX_TIMELINE_BOARDS, args.renderers))
 
 
 def cmd_render(args):

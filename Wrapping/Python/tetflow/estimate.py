@@ -19,7 +19,7 @@ import json
 import math
 import sys
 
-from .io import TetFlowError
+from .io import TetFlowError, check_json_file
 
 PIXELFLOW = {
     "bytes_per_pixel": 5.0,                  # 6.25 MiB for 1280x1024 (eq. 1)
@@ -94,6 +94,7 @@ def from_report(path, triangles_per_tet=None, p=PIXELFLOW):
     frame takes the slowest board or the compositing, whichever is longer
     (they overlap, the paper's Section 4)."""
     try:
+        check_json_file(path)
         with open(path) as f:
             report = json.load(f)
         if not isinstance(report, dict):

@@ -208,6 +208,16 @@ def _read_in_child(path, q):
         return copy
 
 
+def check_json_file(path, most=64 << 20):
+    """ValueError unless path is a regular file of at most `most` bytes (a
+    colour map or a report: /dev/zero would be read until memory ran out)."""
+    mode = os.stat(path).st_mode
+    if not stat.S_ISREG(mode):
+        raise ValueError("not a regular file")
+    if os.path.getsize(path) > most:
+        raise ValueError("%d bytes, more than the %d a JSON file here may hold" % (os.path.getsize(path), most))
+
+
 @contextlib.contextmanager
 def quiet_stderr():
     """The process's stderr (file descriptor 2, where C libraries such as

@@ -8,7 +8,7 @@ import numpy as np
 from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
 from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkVolumeProperty, vtkRenderer, vtkCamera
 
-from .io import TetFlowError
+from .io import TetFlowError, check_json_file
 
 # A few of ParaView's presets, in ParaView's colour-map JSON form (RGBPoints:
 # x, r, g, b, ... on [0, 1] or on data values; ColorSpace as ParaView names it).
@@ -54,6 +54,7 @@ def _load_colormap(spec):
         raise TetFlowError("unknown colour map '%s' (presets: %s; or a ParaView .json file)"
                            % (spec, ", ".join(sorted(PRESETS))))
     try:
+        check_json_file(spec)
         with open(spec) as f:
             data = json.load(f)
     except (OSError, ValueError, RecursionError) as e:
