@@ -99,13 +99,21 @@ def read_dataset(path, q=None, progress=None, isolated=False):
         raise TetFlowError("%s: not a regular file" % path)
     if os.path.getsize(path) == 0:
         raise TetFlowError("%s: the file is empty" % path)
-    if isolated:
-        return _read_in_child(path, q)
     ext = os.path.splitext(path)[1].lower()
     plot3d = (".bin", ".xyz", ".x", ".p3d", ".q")
+    known = (".vtu", ".vtk", ".ex2", ".exo", ".e", ".exii", ".g", ".off", ".node", ".ele") + plot3d
     if q is not None and ext not in plot3d:
         raise TetFlowError("%s: --q names a PLOT3D solution file, for a PLOT3D grid file (.bin/.xyz), not '%s'"
                            % (path, ext or "no extension"))
+    if ext not in known:
+        raise TetFlowError("%s: unknown file type '%s' (expected .vtu, .vtk, .ex2/.exo/.e, "
+                           "PLOT3D .bin/.xyz with --q, .off, .node/.ele)" % (path, ext))
+    if ext in plot3d and q is None:
+        raise TetFlowError("%s: PLOT3D needs the solution file: pass --q FILE" % path)
+    if q is not None and not os.path.exists(q):
+        raise TetFlowError("%s: no such file" % q)
+    if isolated:
+        return _read_in_child(path, q)
     if ext == ".vtu":
         from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
         reader = vtkXMLUnstructuredGridReader()
@@ -138,10 +146,6 @@ def read_dataset(path, q=None, progress=None, isolated=False):
         reader.SetAllArrayStatus(vtkExodusIIReader.ELEM_BLOCK_ELEM_CONN, 1)
     elif ext in plot3d:
         from vtkmodules.vtkIOParallel import vtkMultiBlockPLOT3DReader
-        if q is None:
-            raise TetFlowError("%s: PLOT3D needs the solution file: pass --q FILE" % path)
-        if not os.path.exists(q):
-            raise TetFlowError("%s: no such file" % q)
         reader = vtkMultiBlockPLOT3DReader()
         reader.SetXYZFileName(path)
         reader.SetQFileName(q)
@@ -155,12 +159,9 @@ def read_dataset(path, q=None, progress=None, isolated=False):
     elif ext == ".off":
         reader = tetflow.vtkOFFTetrahedraReader()
         reader.SetFileName(path)
-    elif ext in (".node", ".ele"):
+    else:  # .node, .ele
         reader = tetflow.vtkTetGenMeshReader()
         reader.SetFileName(path)
-    else:
-        raise TetFlowError("%s: unknown file type '%s' (expected .vtu, .vtk, .ex2/.exo/.e, "
-                           "PLOT3D .bin/.xyz with --q, .off, .node/.ele)" % (path, ext))
     if progress:
         progress.watch(reader, "reading")
     run(reader, path, "could not be read")
@@ -186,6 +187,8 @@ def _read_in_child(path, q):
         limit = int(0.85 * available[0]) + (2 << 30) if available else 0
     except OSError:
         pass
+    if "libasan" in os.environ.get("LD_PRELOAD", ""):
+        limit = 0  # (AddressSanitizer maps terabytes of shadow memory: the tests' sanitized run)
     with tempfile.TemporaryDirectory(prefix="tetflow-read-") as tmp:
         out = os.path.join(tmp, "input.vtkxml")
         child = subprocess.run([sys.executable, "-m", "tetflow.isolated_read", path, q or "", out, str(limit)],
