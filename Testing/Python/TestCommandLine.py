@@ -66,7 +66,9 @@ with tempfile.TemporaryDirectory() as tmp:
         "0 0 0 1 0 0 0 1 0 0 0 1 1 1 1\n"
     bad("a legacy file whose CELLS size is wrong (VTK's reader aborts)", "render",
         write("cellsize.vtk", head + "CELLS 2 10\n4 0 1 2 3\n9 1 2 3 4\nCELL_TYPES 2\n10\n10\n"), "-o", out,
-        says="the reader failed")
+        # (glibc's allocator aborts on the heap the reader overruns; under
+        # AddressSanitizer's the reader goes on and finds no cells.)
+        says=("the reader failed", "holds no cells"))
     bad("a legacy 5.1 file whose offsets run past its connectivity", "render",
         write("offsets.vtk", "# vtk DataFile Version 5.1\nt\nASCII\nDATASET UNSTRUCTURED_GRID\n"
               "POINTS 5 float\n0 0 0 1 0 0 0 1 0 0 0 1 1 1 1\nCELLS 3 4\nOFFSETS vtktypeint64\n0 4 8\n"
