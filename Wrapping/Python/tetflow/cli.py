@@ -11,7 +11,7 @@ import stat
 import sys
 import time
 
-from .io import OutputFiles, TetFlowError, _ErrorCatcher, check_outputs, quiet_stderr, read_dataset, run
+from .io import OutputFiles, TetFlowError, _ErrorCatcher, available_memory, check_outputs, quiet_stderr, read_dataset, run
 
 MAX_SIDE = 16384
 TOPOLOGIES = ["sequential-send", "linear-chain", "binary-tree", "binary-swap", "direct-send"]
@@ -65,24 +65,6 @@ def parse_size(text):
     if avail and need > 0.8 * avail:
         raise TetFlowError("--size %s needs about %.1f GB, more than this machine has free" % (text, need / 1e9))
     return w, h
-
-
-def available_memory():
-    """Bytes that can be allocated without swapping: Linux's MemAvailable
-    (free memory and the page cache that can be dropped; the free pages
-    alone would refuse a size on a machine whose cache holds the rest),
-    else the free pages, else None."""
-    try:
-        with open("/proc/meminfo") as f:
-            for line in f:
-                if line.startswith("MemAvailable:"):
-                    return int(line.split()[1]) * 1024
-    except (OSError, ValueError, IndexError):
-        pass
-    try:
-        return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
-    except (ValueError, OSError):
-        return None
 
 
 def finite(name):

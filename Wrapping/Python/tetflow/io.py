@@ -174,19 +174,32 @@ def read_dataset(path, q=None, progress=None, isolated=False):
     return data
 
 
+def available_memory():
+    """Bytes that can be allocated without swapping: Linux's MemAvailable
+    (free memory and the page cache that can be dropped; the free pages
+    alone would refuse a size on a machine whose cache holds the rest),
+    else the free pages, else None."""
+    try:
+        with open("/proc/meminfo") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except (OSError, ValueError, IndexError):
+        pass
+    try:
+        return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (ValueError, OSError):
+        return None
+
+
 def _read_in_child(path, q):
     """read_dataset in a child process, under an address-space limit of
     most of the memory available (see tetflow.isolated_read)."""
     import subprocess
     from vtkmodules.vtkIOXML import vtkXMLGenericDataObjectReader
-    limit = 0
-    try:
-        with open("/proc/meminfo") as f:
-            available = [int(line.split()[1]) * 1024 for line in f if line.startswith("MemAvailable:")]
-        # (Above what the interpreter and VTK's libraries map at start.)
-        limit = int(0.85 * available[0]) + (2 << 30) if available else 0
-    except OSError:
-        pass
+    available = available_memory()
+    # (Above what the interpreter and VTK's libraries map at start.)
+    limit = int(0.85 * available) + (2 << 30) if available else 0
     if "libasan" in os.environ.get("LD_PRELOAD", ""):
         limit = 0  # (AddressSanitizer maps terabytes of shadow memory: the tests' sanitized run)
     with tempfile.TemporaryDirectory(prefix="tetflow-read-") as tmp:
